@@ -1,0 +1,19 @@
+# app/: the command line (CLI11). The CLI lives in a library so that the
+# tests can drive it; main.cpp only forwards.
+set(BUBBLEBED_DEFAULT_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/vanwachem2001.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BUBBLEBED_DEFAULT_CASE_FILE})
+file(READ ${BUBBLEBED_DEFAULT_CASE_FILE} BUBBLEBED_DEFAULT_CASE)
+configure_file(default_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.hpp @ONLY)
+
+add_library(bubblebed_cli STATIC
+  bench_command.cpp
+  case_options.cpp
+  cli.cpp
+  pack_command.cpp
+)
+target_include_directories(bubblebed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                         PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(bubblebed_cli PUBLIC bubblebed_solver bubblebed_render CLI11::CLI11)
+
+add_executable(bubblebed main.cpp)
+target_link_libraries(bubblebed PRIVATE bubblebed_cli)

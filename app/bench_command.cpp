@@ -1,0 +1,56 @@
+#include "bench_command.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <numeric>
+#include <vector>
+
+#include "derived.hpp"
+#include "dem.hpp"
+#include "pack_command.hpp"
+
+namespace bubblebed {
+
+int bench_dem_command(const Case& c, long steps, std::ostream& out, std::ostream& err) {
+  const double dt = derive(c).dem_substep;
+  const int max_threads = omp_get_num_procs();
+  out << "bench dem: settled bed of " << c.particle_count << " particles, " << steps
+      << " steps of " << dt << " s per thread count (Release build: "
+#ifdef NDEBUG
+      << "yes"
+#else
+      << "NO, figures not representative"
+#endif
+      << ")\n";
+  for (int threads : {1, 2}) {
+    if (threads > max_threads) {
+      out << "  " << threads << " threads: skipped (" << max_threads << " cores)\n";
+      continue;
+    }
+    omp_set_num_threads(threads);
+    Particles p;
+    Dem dem(c, c.particle_count);
+    load_or_pack(c, p, dem, out, err);
+    for (int s = 0; s < 200; ++s) dem.step(p, dt);  // warm-up
+    const std::size_t builds0 = dem.neighbours().builds();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long s = 0; s < steps; ++s) dem.step(p, dt);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<int> per;
+    dem.contacts_per_particle(p, per);
+    const double contacts = std::accumulate(per.begin(), per.end(), 0.0) / p.size();
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "  %d thread%s: %.1f ns per particle-step, %.3f ms per step; %.2f contacts "
+                  "per particle, %.2f listed pairs per particle, %zu list rebuilds\n",
+                  threads, threads > 1 ? "s" : " ", 1e9 * wall / (double(steps) * p.size()),
+                  1e3 * wall / steps, contacts, double(dem.neighbours().pair_count()) / p.size(),
+                  dem.neighbours().builds() - builds0);
+    out << line;
+  }
+  return 0;
+}
+
+}  // namespace bubblebed

@@ -1,0 +1,16 @@
+// Binds every field of the Case to a command-line option of the same name
+// (--particle_diameter ...), which is also its key in a TOML case file.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include "case.hpp"
+
+namespace bubblebed {
+
+void add_case_options(CLI::App& app, Case& c);
+
+// The default case file (cases/vanwachem2001.toml), embedded at build time.
+const char* default_case_toml();
+
+}  // namespace bubblebed

@@ -1,0 +1,95 @@
+#include "cli.hpp"
+
+#include <omp.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bench_command.hpp"
+#include "case_options.hpp"
+#include "pack_command.hpp"
+
+namespace bubblebed {
+namespace {
+
+// `bubblebed SUB file.toml ...` is `bubblebed --case file.toml SUB ...`:
+// a first non-option word after a subcommand names the case file.
+std::vector<std::string> case_as_option(int argc, const char* const* argv,
+                                        const std::vector<std::string>& subcommands) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t k = 0; k + 1 < args.size(); ++k) {
+    bool is_sub = false;
+    for (const auto& s : subcommands) is_sub = is_sub || args[k] == s;
+    if (!is_sub) continue;
+    const std::string& next = args[k + 1];
+    if (!next.empty() && next[0] != '-' && next != "dem") {
+      std::string file = next;
+      args.erase(args.begin() + static_cast<long>(k) + 1);
+      args.insert(args.begin(), {"--case", file});
+    }
+    break;
+  }
+  return args;
+}
+
+}  // namespace
+
+int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  Case c;
+  CLI::App app{"bubblebed: CFD-DEM of a bubbling fluidized bed with the decoupled "
+               "interaction model"};
+  app.set_config("--case", "", "TOML case file (default: the built-in van Wachem 2001 case; "
+                 "`bubblebed case` prints it)");
+  app.allow_config_extras(CLI::config_extras_mode::error);
+  app.require_subcommand(1);
+  add_case_options(app, c);
+
+  auto* pack = app.add_subcommand("pack", "insert and settle the bed, write pack_file");
+  pack->fallthrough();
+  auto* bench = app.add_subcommand("bench", "benchmarks that print figures");
+  bench->require_subcommand(1);
+  auto* bench_dem = bench->add_subcommand("dem", "ns per particle-step of the settled bed");
+  bench_dem->fallthrough();
+  bench->fallthrough();
+  long bench_steps = 3000;
+  bench_dem->add_option("--steps", bench_steps, "DEM steps timed per thread count")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  auto* show_case = app.add_subcommand("case", "print the built-in default case file (TOML)");
+
+  std::vector<std::string> args = case_as_option(argc, argv, {"pack", "run"});
+  std::reverse(args.begin(), args.end());  // CLI11 takes them reversed
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() != 0) err << "error: ";
+    return app.exit(e, out, err) == 0 ? 0 : 2;
+  }
+  if (show_case->parsed()) {
+    out << default_case_toml();
+    return 0;
+  }
+  try {
+    c.validate();
+  } catch (const CaseError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+  if (c.threads > 0) omp_set_num_threads(c.threads);
+  try {
+    if (pack->parsed()) return pack_command(c, out, err);
+    if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, out, err);
+  } catch (const CaseError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace bubblebed

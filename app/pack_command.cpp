@@ -1,0 +1,91 @@
+#include "pack_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "bed_height.hpp"
+#include "checkpoint.hpp"
+#include "derived.hpp"
+#include "packing.hpp"
+#include "progress.hpp"
+
+namespace bubblebed {
+
+void log_derived(const Case& c, std::ostream& out) {
+  const Derived d = derive(c);
+  const double tc = std::min(d.contact_time_pair, d.contact_time_wall);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "particle mass %.4e kg, inertia %.4e kg m2; contact time t_c = %.4e s "
+                "(pair), %.4e s (wall)\n",
+                d.mass, d.inertia, d.contact_time_pair, d.contact_time_wall);
+  out << line;
+  std::snprintf(line, sizeof line,
+                "DEM substep %.4e s = t_c/%.1f (%d substeps per CFD step of %.2e s)\n",
+                d.dem_substep, tc / d.dem_substep, d.dem_substeps, c.cfd_dt);
+  out << line;
+}
+
+int pack_command(const Case& c, std::ostream& out, std::ostream& err) {
+  log_derived(c, out);
+  Particles p = insert_random(c);
+  Dem dem(c, p.size());
+  Progress progress(err);
+  double last_t = 0.0, last_ke = 0.0;
+  out << "pack: inserted " << p.size() << " particles (seed " << c.pack_seed
+      << "); settling until KE/particle < " << c.pack_ke_threshold << " J\n";
+  const SettleResult res = settle(c, dem, p, [&](const SettleProgress& s) {
+    if (!progress.due()) return;
+    // ETA from the recent exponential decay rate of the kinetic energy.
+    const double rate = (last_ke > 0.0 && s.kinetic_per_particle < last_ke)
+                            ? std::log(last_ke / s.kinetic_per_particle) / (s.time - last_t)
+                            : 0.0;
+    const double t_left =
+        rate > 0.0 ? std::max(0.0, std::log(s.kinetic_per_particle / c.pack_ke_threshold) / rate)
+                   : c.pack_max_time - s.time;
+    const double speed = s.time / progress.elapsed();  // simulated s per wall s
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "pack: t = %.3f s  KE/particle = %.2e J  %.0f steps/s  ETA %.0f s "
+                  "(at most %.0f s)",
+                  s.time, s.kinetic_per_particle, s.steps / progress.elapsed(),
+                  std::max(std::max(0.0, c.pack_min_time - s.time), t_left) / speed,
+                  (c.pack_max_time - s.time) / speed);
+    progress.print(line);
+    last_t = s.time;
+    last_ke = s.kinetic_per_particle;
+  });
+  if (!res.settled) {
+    err << "error: pack: not settled after pack_max_time = " << c.pack_max_time
+        << " s (KE/particle = " << res.kinetic_per_particle << " J > pack_ke_threshold = "
+        << c.pack_ke_threshold << " J); no pack file written\n";
+    return 3;
+  }
+  const std::filesystem::path path(c.pack_file);
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  write_checkpoint(c.pack_file, c, p, dem, {res.time, res.steps});
+  const double r = 0.5 * c.particle_diameter;
+  const double h_top = bed_height_top(p, r);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "pack: settled in %.3f s simulated (%ld steps, %.1f s wall); bed height %.4f m "
+                "(top), %.4f m (99%%), area fraction %.3f; largest overlap %.3f%% of d_p\n",
+                res.time, res.steps, progress.elapsed(), h_top, bed_height_percentile(p, r, 0.99),
+                area_fraction_below(p, r, c.domain_width, h_top),
+                100.0 * dem.max_overlap(p) / c.particle_diameter);
+  out << line << "pack: wrote " << c.pack_file << "\n";
+  return 0;
+}
+
+void load_or_pack(const Case& c, Particles& p, Dem& dem, std::ostream& out, std::ostream& err) {
+  if (!std::filesystem::exists(c.pack_file)) {
+    out << "no pack file " << c.pack_file << ": packing first\n";
+    if (pack_command(c, out, err) != 0) throw std::runtime_error("packing failed");
+  }
+  read_checkpoint(c.pack_file, c, p, dem);
+}
+
+}  // namespace bubblebed

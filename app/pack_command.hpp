@@ -1,0 +1,21 @@
+// `bubblebed pack`: insert, settle and checkpoint the bed of a case.
+#pragma once
+
+#include <ostream>
+
+#include "case.hpp"
+#include "dem.hpp"
+#include "particles.hpp"
+
+namespace bubblebed {
+
+// Packs the bed and writes c.pack_file. Returns the process exit code.
+int pack_command(const Case& c, std::ostream& out, std::ostream& err);
+
+// Loads c.pack_file into p and dem, packing first if the file is absent.
+void load_or_pack(const Case& c, Particles& p, Dem& dem, std::ostream& out, std::ostream& err);
+
+// The derived numbers a user should see at start-up (t_c, dt/t_c, ...).
+void log_derived(const Case& c, std::ostream& out);
+
+}  // namespace bubblebed

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs every build and test dependency of bubblebed on Debian 12 with
+# apt-get. A no-op (no apt-get call at all) when everything is present.
+set -euo pipefail
+packages=(cmake g++ make libvtk9-dev libeigen3-dev libosmesa6-dev
+          libcli11-dev libgtest-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=""
+[ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$sudo_cmd apt-get update -q
+$sudo_cmd apt-get install -y -q --no-install-recommends "${missing[@]}"

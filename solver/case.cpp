@@ -1,0 +1,110 @@
+#include "case.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "derived.hpp"
+
+namespace bubblebed {
+namespace {
+
+// "name = value is out of range: must be RANGE [unit]"
+[[noreturn]] void out_of_range(const char* name, double value, const char* range,
+                               const char* unit) {
+  std::ostringstream msg;
+  msg << name << " = " << value << " is out of range: must be " << range << " [" << unit << "]";
+  throw CaseError(msg.str());
+}
+
+void require_positive(const char* name, double v, const char* unit) {
+  if (!(v > 0.0) || !std::isfinite(v)) out_of_range(name, v, "> 0", unit);
+}
+
+void require_in_open_closed(const char* name, double v, double lo, double hi, const char* unit) {
+  if (!(v > lo && v <= hi)) {
+    std::ostringstream range;
+    range << "in (" << lo << ", " << hi << "]";
+    out_of_range(name, v, range.str().c_str(), unit);
+  }
+}
+
+void require_in_open(const char* name, double v, double lo, double hi, const char* unit) {
+  if (!(v > lo && v < hi)) {
+    std::ostringstream range;
+    range << "in (" << lo << ", " << hi << ")";
+    out_of_range(name, v, range.str().c_str(), unit);
+  }
+}
+
+void require_non_negative(const char* name, double v, const char* unit) {
+  if (!(v >= 0.0) || !std::isfinite(v)) out_of_range(name, v, ">= 0", unit);
+}
+
+// Random insertion cannot place discs above about the random-sequential-
+// adsorption jamming area fraction (0.547); we allow up to this fraction of
+// the whole bed.
+constexpr double kMaxInsertionAreaFraction = 0.5;
+
+void check_particles_fit(const Case& c) {
+  const double r = 0.5 * c.particle_diameter;
+  const double usable = (c.domain_width - 2 * r) * (c.domain_height - 2 * r);
+  const double capacity = kMaxInsertionAreaFraction * usable / (M_PI * r * r);
+  if (c.particle_count > capacity || usable <= 0.0) {
+    std::ostringstream msg;
+    msg << "particle_count = " << c.particle_count << " is out of range: at most "
+        << static_cast<long>(std::max(0.0, capacity)) << " particles of diameter "
+        << c.particle_diameter << " m fit in the " << c.domain_width << " m x "
+        << c.domain_height << " m bed (area fraction " << kMaxInsertionAreaFraction
+        << " for random insertion)";
+    throw CaseError(msg.str());
+  }
+}
+
+void check_dem_step(const Case& c) {
+  const Derived d = derive(c);
+  const double tc = std::min(d.contact_time_pair, d.contact_time_wall);
+  if (c.dem_dt > tc / 10.0) {
+    std::ostringstream msg;
+    msg << "dem_dt = " << c.dem_dt << " is out of range: must be <= t_c/10 = " << tc / 10.0
+        << " s, where t_c = " << tc
+        << " s is the shortest contact time (particle-particle, k_n = " << c.spring_stiffness
+        << " N/m, e = " << c.restitution << ")";
+    throw CaseError(msg.str());
+  }
+}
+
+}  // namespace
+
+void Case::validate() const {
+  require_positive("domain_width", domain_width, "m");
+  require_positive("domain_height", domain_height, "m");
+  if (particle_count < 1) out_of_range("particle_count", particle_count, ">= 1", "-");
+  require_positive("particle_diameter", particle_diameter, "m");
+  require_positive("particle_density", particle_density, "kg/m3");
+  require_positive("spring_stiffness", spring_stiffness, "N/m");
+  require_in_open_closed("restitution", restitution, 0.0, 1.0, "-");
+  require_non_negative("friction", friction, "-");
+  require_positive("tangential_stiffness_ratio", tangential_stiffness_ratio, "-");
+  require_non_negative("tangential_damping_ratio", tangential_damping_ratio, "-");
+  require_non_negative("gravity", gravity, "m/s2");
+  require_positive("cfd_dt", cfd_dt, "s");
+  require_positive("dem_dt", dem_dt, "s");
+  require_positive("neighbour_skin", neighbour_skin, "d_p");
+  require_positive("gas_density", gas_density, "kg/m3");
+  require_positive("gas_viscosity", gas_viscosity, "Pa s");
+  require_non_negative("inlet_velocity", inlet_velocity, "m/s");
+  require_positive("kernel_length", kernel_length, "d_p");
+  require_positive("kernel_lambda", kernel_lambda, "-");
+  require_in_open("porosity_min", porosity_min, 0.0, 1.0, "-");
+  require_in_open("pack_fill_fraction", pack_fill_fraction, 0.0, kMaxInsertionAreaFraction, "-");
+  require_positive("pack_ke_threshold", pack_ke_threshold, "J");
+  require_non_negative("pack_min_time", pack_min_time, "s");
+  if (!(pack_max_time > pack_min_time))
+    out_of_range("pack_max_time", pack_max_time, "> pack_min_time", "s");
+  if (pack_file.empty()) throw CaseError("pack_file is empty: must be a file path");
+  if (threads < 0) out_of_range("threads", threads, ">= 0 (0 = all cores)", "-");
+  check_particles_fit(*this);
+  check_dem_step(*this);
+}
+
+}  // namespace bubblebed

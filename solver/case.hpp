@@ -1,0 +1,67 @@
+// The Case: every parameter of a bubblebed run, in SI units, with the
+// paper's values as defaults (MODEL.md section 1, Table 1 of the paper).
+// validate() checks each one and throws CaseError naming the option and the
+// allowed range; derived numbers (masses, contact time, substep) live in
+// derived.hpp so that the Case stays a plain record of what the user chose.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace bubblebed {
+
+struct CaseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Case {
+  // Domain (2D, one particle layer).
+  double domain_width = 0.09;    // m
+  double domain_height = 0.5;    // m
+
+  // Particles.
+  int particle_count = 4080;             // -
+  double particle_diameter = 1.545e-3;   // m
+  double particle_density = 1150.0;      // kg/m3
+
+  // Contact law (MODEL.md section 2).
+  double spring_stiffness = 200.0;             // N/m, k_n
+  double restitution = 0.9;                    // -, e in (0, 1]
+  double friction = 0.3;                       // -, Coulomb f >= 0
+  double tangential_stiffness_ratio = 2.0 / 7.0;  // -, k_t / k_n [choice]
+  double tangential_damping_ratio = 0.5;       // -, eta_t / eta_n [choice, LAMMPS default]
+  double gravity = 9.81;                       // m/s2, acting in -y
+
+  // Time steps.
+  double cfd_dt = 5e-5;   // s, gas step dt_g
+  double dem_dt = 2e-5;   // s, largest DEM step dt_p; substep = cfd_dt / ceil(cfd_dt / dem_dt)
+
+  // Neighbour search.
+  double neighbour_skin = 0.25;   // d_p, Verlet skin
+
+  // Gas (used from the gas issue on; validated already).
+  double gas_density = 1.28;       // kg/m3
+  double gas_viscosity = 1.7e-5;   // Pa s
+  double inlet_velocity = 0.9;     // m/s, superficial [choice: the experiment's]
+
+  // Decoupled drag (eqs 1-3).
+  double kernel_length = 2.5;      // d_p, smoothing length l = h
+  double kernel_lambda = 1.12;     // -, multiplier lambda
+  double porosity_min = 0.475;     // -, floor eps_min (the paper's eps_mf)
+
+  // Packing stage.
+  std::uint64_t pack_seed = 1;          // -, random insertion seed
+  double pack_fill_fraction = 0.35;     // -, area fraction of the insertion region
+  double pack_ke_threshold = 1e-11;     // J, settled when kinetic energy per particle is below
+  double pack_min_time = 0.3;           // s, settle at least this long
+  double pack_max_time = 5.0;           // s, give up (error) after this
+  std::string pack_file = "out/packed.bbck";  // path of the packed-state checkpoint
+
+  int threads = 0;   // OpenMP threads, 0 = all available
+
+  // Throws CaseError naming the first bad option and its allowed range.
+  void validate() const;
+};
+
+}  // namespace bubblebed
