@@ -64,6 +64,15 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   std::reverse(args.begin(), args.end());  // CLI11 takes them reversed
   try {
     app.parse(args);
+  } catch (const CLI::ConfigError& e) {
+    const std::string prefix = "INI was not able to parse ";
+    std::string what = e.what();
+    if (what.rfind(prefix, 0) == 0)
+      what = "unknown key '" + what.substr(prefix.size()) + "' in case file " +
+             app.get_config_ptr()->as<std::string>() +
+             " (`bubblebed --help` lists the valid keys)";
+    err << "error: " << what << "\n";
+    return 2;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() != 0) err << "error: ";
     return app.exit(e, out, err) == 0 ? 0 : 2;

@@ -2,6 +2,7 @@
 add_library(bubblebed_solver STATIC
   bed_height.cpp
   case.cpp
+  case_fields.cpp
   cell_list.cpp
   checkpoint.cpp
   dem.cpp

@@ -1,1 +1,12 @@
-
+# One GoogleTest executable for the whole suite, each TEST registered with
+# ctest by gtest_discover_tests.
+include(GoogleTest)
+file(GLOB BUBBLEBED_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(bubblebed_tests ${BUBBLEBED_TEST_SOURCES})
+target_link_libraries(bubblebed_tests PRIVATE bubblebed_cli bubblebed_solver GTest::gtest_main)
+target_compile_definitions(bubblebed_tests PRIVATE
+  BUBBLEBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(bubblebed_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600)
