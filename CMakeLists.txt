@@ -13,6 +13,8 @@ if(BUBBLEBED_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt without the errno branch (bubblebed never reads errno).
+add_compile_options(-fno-math-errno)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -126,6 +126,9 @@ CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particl
     if (!dem.neighbours().set_history(i, j, xi))
       throw std::runtime_error("checkpoint " + path + ": contact history of a pair not in contact");
   }
+  if (in.peek() != std::char_traits<char>::eof())
+    throw std::runtime_error("checkpoint " + path + ": trailing bytes after the state "
+                             "(written by another version?)");
   return h;
 }
 

@@ -31,16 +31,16 @@ namespace {
 
 // Contact of a particle with a wall whose outward normal (from the particle
 // to the wall) is (nx, ny); t = (-ny, nx). Adds force and torque.
-inline void wall_contact(const SpringDashpot& law, double overlap, double nx, double ny,
-                         double vx, double vy, double omega, double r, double dt, double& xi,
+inline void wall_contact(const SteppedContactLaw& law, double overlap, double nx, double ny,
+                         double vx, double vy, double omega, double r, double& xi,
                          double& fx, double& fy, double& tq) {
-  if (overlap <= 0.0) {
+  const double approach = vx * nx + vy * ny;
+  if (overlap <= -0.5 * std::fabs(approach) * law.dt) {  // apart for the whole step
     if (xi != 0.0) xi = 0.0;
     return;
   }
-  const double approach = vx * nx + vy * ny;
   const double vt = -vx * ny + vy * nx + omega * r;
-  const ContactForce cf = contact_force(law, overlap, approach, vt, dt, xi);
+  const ContactForce cf = contact_force(law, overlap, approach, vt, xi);
   fx += -cf.fn * nx - cf.ft * ny;
   fy += -cf.fn * ny + cf.ft * nx;
   tq += r * cf.ft;
@@ -129,23 +129,28 @@ void Dem::compute_contact_forces(Particles& p, double dt) {
   double* xi = list_.history();
   double* pfx = pfx_.data(); double* pfy = pfy_.data(); double* pft = pft_.data();
   const double d = diameter_, d2 = d * d, r = radius_;
-  const SpringDashpot law = pair_;
+  const double reach = 2.0 * d + 4.0 * std::sqrt(list_.rebuild_displacement2());  // 2d + 2 skin
+  const double band2 = 0.25 * reach * reach * dt * dt;
+  const SteppedContactLaw law = at_step(pair_, dt);
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < np; ++k) {
     const int i = list_.first_of(k), j = partner[k];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
     const double dist2 = dx * dx + dy * dy;
-    if (dist2 >= d2 || dist2 == 0.0) {
+    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+    // Apart for the whole step: gap = dist - d >= (dist2 - d2) / (2 d + 2 skin)
+    // exceeds half a step of approach (<= |dv| dt / 2).
+    const double gap2 = dist2 - d2;
+    if ((gap2 > 0.0 && gap2 * gap2 >= band2 * (dvx * dvx + dvy * dvy)) || dist2 == 0.0) {
       xi[k] = 0.0;  // not in contact: the tangential spring is released
       pfx[k] = pfy[k] = pft[k] = 0.0;
       continue;
     }
     const double dist = std::sqrt(dist2);
     const double nx = dx / dist, ny = dy / dist;
-    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
     const double approach = dvx * nx + dvy * ny;
     const double vt = -dvx * ny + dvy * nx + r * (w[i] + w[j]);
-    const ContactForce cf = contact_force(law, d - dist, approach, vt, dt, xi[k]);
+    const ContactForce cf = contact_force(law, d - dist, approach, vt, xi[k]);
     // force on i: -F_n n + F_t t, t = (-n_y, n_x); j gets the opposite
     pfx[k] = -cf.fn * nx - cf.ft * ny;
     pfy[k] = -cf.fn * ny + cf.ft * nx;
@@ -166,33 +171,38 @@ void Dem::gather_and_kick(Particles& p, double dt) {
                    p.xi_wall[3].data()};
   const double* pfx = pfx_.data(); const double* pfy = pfy_.data(); const double* pft = pft_.data();
   const int* rev = list_.rev_pairs();
-  const SpringDashpot law = wall_;
+  const int* start = list_.start_array();
+  const int* rev_start = list_.rev_start_array();
+  const SteppedContactLaw law = at_step(wall_, dt);
   // A particle moves less than skin/2 between neighbour builds, so less than
   // the skin in one step.
   const double near = r + 2.0 * std::sqrt(list_.rebuild_displacement2());
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     double fx = 0.0, fy = 0.0, tq = 0.0;
-    for (int k = list_.start(i); k < list_.start(i + 1); ++k) {
+    double ft_sum = 0.0;
+    const int own_end = start[i + 1], rev_end = rev_start[i + 1];
+    for (int k = start[i]; k < own_end; ++k) {
       fx += pfx[k];
       fy += pfy[k];
-      tq += r * pft[k];
+      ft_sum += pft[k];
     }
-    for (int m = list_.rev_start(i); m < list_.rev_start(i + 1); ++m) {
+    for (int m = rev_start[i]; m < rev_end; ++m) {
       const int k = rev[m];
       fx -= pfx[k];
       fy -= pfy[k];
-      tq += r * pft[k];
+      ft_sum += pft[k];
     }
+    tq = r * ft_sum;
     // walls: left, right, bottom, top (normal from the particle to the wall).
     // Only particles within r + skin of a wall can touch it this step or
     // have left it since the last one (and so need their history reset).
     const double xi_ = x[i], yi = y[i];
     if (xi_ < near || xi_ > W - near || yi < near || yi > H - near) {
-      wall_contact(law, r - xi_, -1.0, 0.0, vx[i], vy[i], w[i], r, dt, xw[0][i], fx, fy, tq);
-      wall_contact(law, xi_ + r - W, 1.0, 0.0, vx[i], vy[i], w[i], r, dt, xw[1][i], fx, fy, tq);
-      wall_contact(law, r - yi, 0.0, -1.0, vx[i], vy[i], w[i], r, dt, xw[2][i], fx, fy, tq);
-      wall_contact(law, yi + r - H, 0.0, 1.0, vx[i], vy[i], w[i], r, dt, xw[3][i], fx, fy, tq);
+      wall_contact(law, r - xi_, -1.0, 0.0, vx[i], vy[i], w[i], r, xw[0][i], fx, fy, tq);
+      wall_contact(law, xi_ + r - W, 1.0, 0.0, vx[i], vy[i], w[i], r, xw[1][i], fx, fy, tq);
+      wall_contact(law, r - yi, 0.0, -1.0, vx[i], vy[i], w[i], r, xw[2][i], fx, fy, tq);
+      wall_contact(law, yi + r - H, 0.0, 1.0, vx[i], vy[i], w[i], r, xw[3][i], fx, fy, tq);
     }
     fxo[i] = fx;
     fyo[i] = fy;

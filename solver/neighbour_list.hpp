@@ -33,11 +33,13 @@ class NeighbourList {
   std::size_t builds() const { return builds_; }
   // Pairs of i: k in [start(i), start(i+1)), partner partner(k).
   int start(std::size_t i) const { return start_[i]; }
+  const int* start_array() const { return start_.data(); }
   int partner(std::size_t k) const { return j_[k]; }
   const int* partners() const { return j_.data(); }
-  // Pairs (k, i) with k < i: rev_pair(m) for m in [rev_start(i), rev_start(i+1)).
+  // Pairs (k, i) with k < i: rev_pairs()[m], m in [rev_start(i), rev_start(i+1)).
   int rev_start(std::size_t i) const { return rev_start_[i]; }
   const int* rev_pairs() const { return rev_pair_.data(); }
+  const int* rev_start_array() const { return rev_start_.data(); }
   int first_of(std::size_t k) const { return i_[k]; }
 
   // Tangential spring history of pair k, m.
