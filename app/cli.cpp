@@ -9,27 +9,26 @@
 #include <CLI/CLI.hpp>
 
 #include "bench_command.hpp"
+#include "case_fields.hpp"
 #include "case_options.hpp"
 #include "pack_command.hpp"
 
 namespace bubblebed {
 namespace {
 
-// `bubblebed SUB file.toml ...` is `bubblebed --case file.toml SUB ...`:
-// a first non-option word after a subcommand names the case file.
-std::vector<std::string> case_as_option(int argc, const char* const* argv,
-                                        const std::vector<std::string>& subcommands) {
+// `bubblebed SUB [options] file.toml [options]` is `bubblebed --case
+// file.toml SUB ...`: a word ending in .toml that is not the value of --case
+// names the case file.
+std::vector<std::string> case_as_option(int argc, const char* const* argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  for (std::size_t k = 0; k + 1 < args.size(); ++k) {
-    bool is_sub = false;
-    for (const auto& s : subcommands) is_sub = is_sub || args[k] == s;
-    if (!is_sub) continue;
-    const std::string& next = args[k + 1];
-    if (!next.empty() && next[0] != '-' && next != "dem") {
-      std::string file = next;
-      args.erase(args.begin() + static_cast<long>(k) + 1);
-      args.insert(args.begin(), {"--case", file});
-    }
+  const auto is_toml = [](const std::string& a) {
+    return a.size() > 5 && a.compare(a.size() - 5, 5, ".toml") == 0 && a[0] != '-';
+  };
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    if (!is_toml(args[k]) || (k > 0 && args[k - 1] == "--case")) continue;
+    const std::string file = args[k];
+    args.erase(args.begin() + static_cast<long>(k));
+    args.insert(args.begin(), {"--case", file});
     break;
   }
   return args;
@@ -48,19 +47,27 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_case_options(app, c);
 
   auto* pack = app.add_subcommand("pack", "insert and settle the bed, write pack_file");
-  pack->fallthrough();
+  add_case_options(*pack, c);
+  pack->fallthrough();  // --case after the subcommand
   auto* bench = app.add_subcommand("bench", "benchmarks that print figures");
   bench->require_subcommand(1);
   auto* bench_dem = bench->add_subcommand("dem", "ns per particle-step of the settled bed");
+  add_case_options(*bench_dem, c);
   bench_dem->fallthrough();
   bench->fallthrough();
   long bench_steps = 3000;
   bench_dem->add_option("--steps", bench_steps, "DEM steps timed per thread count")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  auto* show_case = app.add_subcommand("case", "print the built-in default case file (TOML)");
+  auto* show_case = app.add_subcommand(
+      "case", "print the built-in default case file (TOML), or with --resolved the case "
+              "resolved from a case file and options, every parameter included");
+  bool resolved = false;
+  show_case->add_flag("--resolved", resolved, "print the resolved case");
+  add_case_options(*show_case, c);
+  show_case->fallthrough();
 
-  std::vector<std::string> args = case_as_option(argc, argv, {"pack", "run"});
+  std::vector<std::string> args = case_as_option(argc, argv);
   std::reverse(args.begin(), args.end());  // CLI11 takes them reversed
   try {
     app.parse(args);
@@ -77,7 +84,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (e.get_exit_code() != 0) err << "error: ";
     return app.exit(e, out, err) == 0 ? 0 : 2;
   }
-  if (show_case->parsed()) {
+  if (show_case->parsed() && !resolved) {
     out << default_case_toml();
     return 0;
   }
@@ -86,6 +93,10 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   } catch (const CaseError& e) {
     err << "error: " << e.what() << "\n";
     return 2;
+  }
+  if (show_case->parsed()) {
+    out << to_toml(c);
+    return 0;
   }
   if (c.threads > 0) omp_set_num_threads(c.threads);
   try {

@@ -1,6 +1,7 @@
 #include "case_fields.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <type_traits>
 
@@ -14,8 +15,12 @@ std::string to_toml(const Case& c) {
     if constexpr (std::is_same_v<T, std::string>) {
       out << '"' << v << '"';
     } else if constexpr (std::is_floating_point_v<T>) {
+      // shortest decimal that reads back as the same double
       char buf[32];
-      std::snprintf(buf, sizeof buf, "%.17g", v);
+      for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+        if (std::strtod(buf, nullptr) == v) break;
+      }
       out << buf;
     } else {
       out << v;

@@ -99,3 +99,27 @@ TEST(DefaultCase, ShippedFileEqualsBuiltInDefaults) {
   text << shipped.rdbuf();
   EXPECT_EQ(text.str(), default_case_toml());
 }
+
+// Precedence: built-in default < case file < command line, wherever the
+// options stand; the resolved case is printed in full.
+TEST(CliCase, CommandLineOverridesCaseFileOverridesDefault) {
+  const std::string path = "precedence.toml";
+  std::ofstream(path) << "friction = 0.2\nrestitution = 0.8\n";
+  const auto resolved = [](std::vector<std::string> args) {
+    args.insert(args.begin(), "bubblebed");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    std::ostringstream out, err;
+    EXPECT_EQ(run_cli(static_cast<int>(argv.size()), argv.data(), out, err), 0) << err.str();
+    return out.str();
+  };
+  const std::string a = resolved({"case", "--resolved", path, "--friction", "0.7"});
+  EXPECT_NE(a.find("\nfriction = 0.7 "), std::string::npos) << a;
+  EXPECT_NE(a.find("\nrestitution = 0.8 "), std::string::npos) << a;
+  EXPECT_NE(a.find("\nparticle_count = 4080 "), std::string::npos) << a;
+  const std::string b = resolved({"--friction", "0.7", "case", "--resolved", "--case", path});
+  EXPECT_NE(b.find("\nfriction = 0.7 "), std::string::npos) << b;
+  const std::string help = resolved({"pack", "--help"});
+  EXPECT_NE(help.find("--particle_diameter"), std::string::npos);
+  EXPECT_NE(help.find("particle diameter d_p [m]"), std::string::npos);
+}
