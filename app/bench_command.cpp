@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <numeric>
@@ -13,11 +14,12 @@
 
 namespace bubblebed {
 
-int bench_dem_command(const Case& c, long steps, std::ostream& out, std::ostream& err) {
+int bench_dem_command(const Case& c, long steps, int repeats, std::ostream& out,
+                      std::ostream& err) {
   const double dt = derive(c).dem_substep;
   const int max_threads = omp_get_num_procs();
-  out << "bench dem: settled bed of " << c.particle_count << " particles, " << steps
-      << " steps of " << dt << " s per thread count (Release build: "
+  out << "bench dem: settled bed of " << c.particle_count << " particles, " << repeats
+      << " x " << steps << " steps of " << dt << " s per thread count (Release build: "
 #ifdef NDEBUG
       << "yes"
 #else
@@ -35,20 +37,28 @@ int bench_dem_command(const Case& c, long steps, std::ostream& out, std::ostream
     load_or_pack(c, p, dem, out, err);
     for (int s = 0; s < 200; ++s) dem.step(p, dt);  // warm-up
     const std::size_t builds0 = dem.neighbours().builds();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long s = 0; s < steps; ++s) dem.step(p, dt);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<double> ns;  // per particle-step, one per repeat
+    for (int r = 0; r < repeats; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      for (long s = 0; s < steps; ++s) dem.step(p, dt);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      ns.push_back(1e9 * wall / (double(steps) * p.size()));
+    }
+    std::sort(ns.begin(), ns.end());
     std::vector<int> per;
     dem.contacts_per_particle(p, per);
     const double contacts = std::accumulate(per.begin(), per.end(), 0.0) / p.size();
-    char line[256];
+    char line[320];
     std::snprintf(line, sizeof line,
-                  "  %d thread%s: %.1f ns per particle-step, %.3f ms per step; %.2f contacts "
-                  "per particle, %.2f listed pairs per particle, %zu list rebuilds\n",
-                  threads, threads > 1 ? "s" : " ", 1e9 * wall / (double(steps) * p.size()),
-                  1e3 * wall / steps, contacts, double(dem.neighbours().pair_count()) / p.size(),
+                  "  %d thread%s: %.1f ns per particle-step (median; min %.1f, max %.1f), "
+                  "%.3f ms per step; %.2f contacts per particle, %.2f listed pairs per "
+                  "particle, %zu list builds\n",
+                  threads, threads > 1 ? "s" : " ", ns[ns.size() / 2], ns.front(), ns.back(),
+                  1e-6 * ns[ns.size() / 2] * p.size(), contacts,
+                  double(dem.neighbours().pair_count()) / p.size(),
                   dem.neighbours().builds() - builds0);
-    out << line;
+    out << line << std::flush;
   }
   return 0;
 }

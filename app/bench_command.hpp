@@ -7,6 +7,9 @@
 
 namespace bubblebed {
 
-int bench_dem_command(const Case& c, long steps, std::ostream& out, std::ostream& err);
+// Times `repeats` runs of `steps` DEM steps for 1 and 2 threads; prints the
+// median, min and max ns per particle-step.
+int bench_dem_command(const Case& c, long steps, int repeats, std::ostream& out,
+                      std::ostream& err);
 
 }  // namespace bubblebed

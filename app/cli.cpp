@@ -55,8 +55,12 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_case_options(*bench_dem, c);
   bench_dem->fallthrough();
   bench->fallthrough();
-  long bench_steps = 3000;
-  bench_dem->add_option("--steps", bench_steps, "DEM steps timed per thread count")
+  long bench_steps = 2000;
+  int bench_repeats = 5;
+  bench_dem->add_option("--steps", bench_steps, "DEM steps per timed run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench_dem->add_option("--repeats", bench_repeats, "timed runs per thread count")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   auto* show_case = app.add_subcommand(
@@ -101,7 +105,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (c.threads > 0) omp_set_num_threads(c.threads);
   try {
     if (pack->parsed()) return pack_command(c, out, err);
-    if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, out, err);
+    if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, bench_repeats, out, err);
   } catch (const CaseError& e) {
     err << "error: " << e.what() << "\n";
     return 2;

@@ -98,6 +98,7 @@ void Case::validate() const {
   require_in_open("porosity_min", porosity_min, 0.0, 1.0, "-");
   require_in_open("pack_fill_fraction", pack_fill_fraction, 0.0, kMaxInsertionAreaFraction, "-");
   require_positive("pack_ke_threshold", pack_ke_threshold, "J");
+  require_non_negative("pack_max_speed", pack_max_speed, "m/s");
   require_non_negative("pack_min_time", pack_min_time, "s");
   if (!(pack_max_time > pack_min_time))
     out_of_range("pack_max_time", pack_max_time, "> pack_min_time", "s");

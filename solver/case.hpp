@@ -52,8 +52,9 @@ struct Case {
 
   // Packing stage.
   std::uint64_t pack_seed = 1;          // -, random insertion seed
-  double pack_fill_fraction = 0.35;     // -, area fraction of the insertion region
+  double pack_fill_fraction = 0.45;     // -, area fraction of the insertion region
   double pack_ke_threshold = 1e-11;     // J, settled when kinetic energy per particle is below
+  double pack_max_speed = 0.05;         // m/s, speed cap while settling, 0 = free fall [choice]
   double pack_min_time = 0.3;           // s, settle at least this long
   double pack_max_time = 5.0;           // s, give up (error) after this
   std::string pack_file = "out/packed.bbck";  // path of the packed-state checkpoint

@@ -39,6 +39,8 @@ void for_each_case_field(CaseT& c, Visit&& f) {
     "area fraction of the insertion region [-], in (0, 0.5)");
   f("pack_ke_threshold", c.pack_ke_threshold,
     "settled when the kinetic energy per particle is below [J]");
+  f("pack_max_speed", c.pack_max_speed,
+    "speed cap while settling (gentle deposition) [m/s], >= 0, 0 = free fall");
   f("pack_min_time", c.pack_min_time, "settle for at least [s]");
   f("pack_max_time", c.pack_max_time, "fail if not settled after [s]");
   f("pack_file", c.pack_file, "packed-state checkpoint file [path]");

@@ -57,6 +57,20 @@ Particles insert_random(const Case& c) {
   return p;
 }
 
+// Quasi-static deposition: speeds above vmax are scaled down to vmax
+// (translation only), so that particles land gently.
+static void cap_speed(Particles& p, double vmax) {
+  const double v2max = vmax * vmax;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+    if (v2 > v2max) {
+      const double scale = vmax / std::sqrt(v2);
+      p.vx[i] *= scale;
+      p.vy[i] *= scale;
+    }
+  }
+}
+
 SettleResult settle(const Case& c, Dem& dem, Particles& p,
                     const std::function<void(const SettleProgress&)>& report) {
   const Derived dv = derive(c);
@@ -65,7 +79,10 @@ SettleResult settle(const Case& c, Dem& dem, Particles& p,
   const double n = static_cast<double>(p.size());
   SettleResult res{0.0, 0, 0.0, false};
   for (;;) {
-    for (long s = 0; s < check_every; ++s) dem.step(p, dt);
+    for (long s = 0; s < check_every; ++s) {
+      dem.step(p, dt);
+      if (c.pack_max_speed > 0.0) cap_speed(p, c.pack_max_speed);
+    }
     res.steps += check_every;
     res.time = res.steps * dt;
     res.kinetic_per_particle = dem.kinetic_energy(p) / n;

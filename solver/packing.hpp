@@ -32,7 +32,9 @@ struct SettleResult {
 };
 
 // Settle p under gravity with dem until the kinetic energy per particle is
-// below c.pack_ke_threshold (after at least c.pack_min_time). report() is
+// below c.pack_ke_threshold (after at least c.pack_min_time). With
+// c.pack_max_speed > 0 no particle moves faster than that (a quasi-static
+// deposition: the bed is poured gently, not dropped). report() is
 // called now and then (about every 200 steps).
 SettleResult settle(const Case& c, Dem& dem, Particles& p,
                     const std::function<void(const SettleProgress&)>& report);

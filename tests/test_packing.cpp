@@ -2,7 +2,13 @@
 // of 1.545 mm spheres across 0.09 m at an area fraction of 0.78-0.90 settles
 // to 0.095-0.110 m (a hexagonal layer: 0.094 m; LAMMPS with the same contact
 // law: 0.103 m); at rest the largest overlap is below 2% of d_p, and no
-// particle is outside the walls.
+// particle is outside the walls. The bed is at rest: the walls carry its
+// weight N m g (static equilibrium, a conservation law), and the mean floor
+// overlap is the column weight per floor particle over k_n, N m g d / (W k_n)
+// = 0.494% of d_p, less what the side walls hold by friction.
+// (The largest overlap is an extreme of the random force network: over 16
+// free-fall packings it ranged 1.5-3.3% of d_p; with the default gentle
+// deposition, pack_max_speed = 0.05 m/s, 1.0-1.5% over 8 seeds. README.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,6 +38,25 @@ TEST(Packing, PaperBedSettlesToPublishedHeightWithSmallOverlaps) {
   EXPECT_GE(h, 0.095);
   EXPECT_LE(h, 0.110);
   EXPECT_LT(dem.max_overlap(p), 0.02 * c.particle_diameter);
+  // Static equilibrium: the contact forces on all particles add up to the
+  // weight (internal pair forces cancel; walls push up by N m g).
+  const Derived dv = derive(c);
+  double wall_up = 0.0, floor_overlap = 0.0;
+  int on_floor = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    wall_up += p.fy[i];
+    if (p.y[i] < r) {
+      floor_overlap += r - p.y[i];
+      ++on_floor;
+    }
+  }
+  const double weight = p.size() * dv.mass * c.gravity;
+  EXPECT_NEAR(wall_up, weight, 0.01 * weight);
+  const double column = weight * c.particle_diameter / c.domain_width / c.spring_stiffness;
+  std::cout << "walls carry " << wall_up / weight << " of the weight; mean floor overlap "
+            << floor_overlap / on_floor / column << " of the column value (" << on_floor
+            << " particles on the floor)\n";
+  EXPECT_NEAR(floor_overlap / on_floor, column, 0.15 * column);
   for (std::size_t i = 0; i < p.size(); ++i) {
     ASSERT_GT(p.x[i], 0.0);
     ASSERT_LT(p.x[i], c.domain_width);
