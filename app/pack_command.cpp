@@ -47,13 +47,14 @@ int pack_command(const Case& c, std::ostream& out, std::ostream& err) {
         rate > 0.0 ? std::max(0.0, std::log(s.kinetic_per_particle / c.pack_ke_threshold) / rate)
                    : c.pack_max_time - s.time;
     const double speed = s.time / progress.elapsed();  // simulated s per wall s
+    const double at_most = (c.pack_max_time - s.time) / speed;
+    const double eta = std::max(std::max(0.0, c.pack_min_time - s.time), t_left) / speed;
     char line[200];
     std::snprintf(line, sizeof line,
                   "pack: t = %.3f s  KE/particle = %.2e J  %.0f steps/s  ETA %.0f s "
                   "(at most %.0f s)",
                   s.time, s.kinetic_per_particle, s.steps / progress.elapsed(),
-                  std::max(std::max(0.0, c.pack_min_time - s.time), t_left) / speed,
-                  (c.pack_max_time - s.time) / speed);
+                  std::min(eta, at_most), at_most);
     progress.print(line);
     last_t = s.time;
     last_ke = s.kinetic_per_particle;
