@@ -1,7 +1,10 @@
 #include "dem.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace bubblebed {
 
@@ -27,26 +30,6 @@ Dem::Dem(const Derived& d, double diameter, double gravity, DemGeometry box, dou
   saved_history_.reserve(4 * n);
 }
 
-namespace {
-
-// Contact of a particle with a wall whose outward normal (from the particle
-// to the wall) is (nx, ny); t = (-ny, nx). Adds force and torque.
-inline void wall_contact(const SteppedContactLaw& law, double overlap, double nx, double ny,
-                         double vx, double vy, double omega, double r, double& xi,
-                         double& fx, double& fy, double& tq) {
-  const double approach = vx * nx + vy * ny;
-  if (overlap <= -0.5 * std::fabs(approach) * law.dt) {  // apart for the whole step
-    if (xi != 0.0) xi = 0.0;
-    return;
-  }
-  const double vt = -vx * ny + vy * nx + omega * r;
-  const ContactForce cf = contact_force(law, overlap, approach, vt, xi);
-  fx += -cf.fn * nx - cf.ft * ny;
-  fy += -cf.fn * ny + cf.ft * nx;
-  tq += r * cf.ft;
-}
-
-}  // namespace
 
 bool Dem::needs_rebuild(const Particles& p) const {
   return need_build_ || list_.x_ref().size() != p.size() ||
@@ -87,54 +70,59 @@ void Dem::sort_particles(Particles& p) {
   max_disp2_ = 0.0;
 }
 
-// v += dt/2 F/m, omega += dt/2 T/I, x += dt v; track the largest
-// displacement since the last neighbour build.
-void Dem::kick_drift(Particles& p, double dt) {
-  const long n = static_cast<long>(p.size());
-  const double h = 0.5 * dt / mass_, hi = 0.5 * dt / inertia_, hg = 0.5 * dt * gravity_;
-  const bool have_ref = list_.x_ref().size() == p.size();
-  const double* x0 = list_.x_ref().data();
-  const double* y0 = list_.y_ref().data();
-  double* x = p.x.data(); double* y = p.y.data();
-  double* vx = p.vx.data(); double* vy = p.vy.data(); double* w = p.omega.data();
-  const double* fx = p.fx.data(); const double* fy = p.fy.data();
-  const double* ex = p.fx_ext.data(); const double* ey = p.fy_ext.data();
-  const double* tq = p.torque.data();
+// The three hot loops of a step are kernels over an index range with
+// restrict-qualified arguments: each thread of a plain `omp parallel`
+// region calls one on its share, so the compiler sees them as ordinary
+// functions (the outlined body of `omp parallel for` re-reads captured
+// pointers after every store and runs some 7% slower, measured).
+namespace {
+
+// This thread's share [begin, end) of n items, in static blocks.
+std::pair<long, long> thread_share(long n) {
+  const long threads = omp_get_num_threads(), t = omp_get_thread_num();
+  return {n * t / threads, n * (t + 1) / threads};
+}
+
+// v += dt/2 F/m, omega += dt/2 T/I, x += dt v. Returns the largest squared
+// displacement from (x0, y0) (0 if x0 is null).
+double kick_drift_kernel(long begin, long end, double dt, double h, double hi, double hg,
+                         double* __restrict x, double* __restrict y, double* __restrict vx,
+                         double* __restrict vy, double* __restrict w,
+                         const double* __restrict fx, const double* __restrict fy,
+                         const double* __restrict tq, const double* __restrict ex,
+                         const double* __restrict ey, const double* __restrict x0,
+                         const double* __restrict y0) {
   double disp2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : disp2)
-  for (long i = 0; i < n; ++i) {
+  for (long i = begin; i < end; ++i) {
     vx[i] += h * (fx[i] + ex[i]);
     vy[i] += h * (fy[i] + ey[i]) - hg;
     w[i] += hi * tq[i];
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
-    if (have_ref) {
+    if (x0) {
       const double dx = x[i] - x0[i], dy = y[i] - y0[i];
       disp2 = std::max(disp2, dx * dx + dy * dy);
     }
   }
-  max_disp2_ = disp2;
+  return disp2;
 }
 
-// Force of every listed pair, once per pair, into per-pair storage.
-void Dem::compute_contact_forces(Particles& p, double dt) {
-  const long np = static_cast<long>(list_.pair_count());
-  pfx_.resize(np);
-  pfy_.resize(np);
-  pft_.resize(np);
-  const double* x = p.x.data(); const double* y = p.y.data();
-  const double* vx = p.vx.data(); const double* vy = p.vy.data();
-  const double* w = p.omega.data();
-  const int* partner = list_.partners();
-  double* xi = list_.history();
-  double* pfx = pfx_.data(); double* pfy = pfy_.data(); double* pft = pft_.data();
-  const double d = diameter_, d2 = d * d, r = radius_;
-  const double reach = 2.0 * d + 4.0 * std::sqrt(list_.rebuild_displacement2());  // 2d + 2 skin
-  const double band2 = 0.25 * reach * reach * dt * dt;
-  const SteppedContactLaw law = at_step(pair_, dt);
-#pragma omp parallel for schedule(static)
-  for (long k = 0; k < np; ++k) {
-    const int i = list_.first_of(k), j = partner[k];
+struct PairKernelArgs {
+  double d, r, band2;
+  SteppedContactLaw law;
+};
+
+// Force of pairs [begin, end) on their first particle, and the slip force.
+void pair_force_kernel(long begin, long end, const PairKernelArgs& a,
+                       const int* __restrict first, const int* __restrict partner,
+                       const double* __restrict x, const double* __restrict y,
+                       const double* __restrict vx, const double* __restrict vy,
+                       const double* __restrict w, double* __restrict xi,
+                       double* __restrict pfx, double* __restrict pfy, double* __restrict pft) {
+  const double d = a.d, d2 = d * d, r = a.r, band2 = a.band2;
+  const SteppedContactLaw law = a.law;
+  for (long k = begin; k < end; ++k) {
+    const int i = first[k], j = partner[k];
     const double dx = x[j] - x[i], dy = y[j] - y[i];
     const double dist2 = dx * dx + dy * dy;
     const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
@@ -158,29 +146,48 @@ void Dem::compute_contact_forces(Particles& p, double dt) {
   }
 }
 
-// Per particle: pair forces in a fixed order, walls, then the second kick.
-void Dem::gather_and_kick(Particles& p, double dt) {
-  const long n = static_cast<long>(p.size());
-  const double h = 0.5 * dt / mass_, hi = 0.5 * dt / inertia_, hg = 0.5 * dt * gravity_;
-  const double r = radius_, W = box_.width, H = box_.height;
-  const double* x = p.x.data(); const double* y = p.y.data();
-  double* vx = p.vx.data(); double* vy = p.vy.data(); double* w = p.omega.data();
-  double* fxo = p.fx.data(); double* fyo = p.fy.data(); double* tqo = p.torque.data();
-  const double* ex = p.fx_ext.data(); const double* ey = p.fy_ext.data();
-  double* xw[4] = {p.xi_wall[0].data(), p.xi_wall[1].data(), p.xi_wall[2].data(),
-                   p.xi_wall[3].data()};
-  const double* pfx = pfx_.data(); const double* pfy = pfy_.data(); const double* pft = pft_.data();
-  const int* rev = list_.rev_pairs();
-  const int* start = list_.start_array();
-  const int* rev_start = list_.rev_start_array();
-  const SteppedContactLaw law = at_step(wall_, dt);
-  // A particle moves less than skin/2 between neighbour builds, so less than
-  // the skin in one step.
-  const double near = r + 2.0 * std::sqrt(list_.rebuild_displacement2());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    double fx = 0.0, fy = 0.0, tq = 0.0;
-    double ft_sum = 0.0;
+// Contact of a particle with a wall whose outward normal (from the particle
+// to the wall) is (nx, ny); t = (-ny, nx). Adds force and torque.
+inline void wall_contact(const SteppedContactLaw& law, double overlap, double nx, double ny,
+                         double vx, double vy, double omega, double r, double& xi,
+                         double& fx, double& fy, double& tq) {
+  const double approach = vx * nx + vy * ny;
+  if (overlap <= -0.5 * std::fabs(approach) * law.dt) {  // apart for the whole step
+    if (xi != 0.0) xi = 0.0;
+    return;
+  }
+  const double vt = -vx * ny + vy * nx + omega * r;
+  const ContactForce cf = contact_force(law, overlap, approach, vt, xi);
+  fx += -cf.fn * nx - cf.ft * ny;
+  fy += -cf.fn * ny + cf.ft * nx;
+  tq += r * cf.ft;
+}
+
+struct GatherKernelArgs {
+  double h, hi, hg, r, width, height, near;
+  SteppedContactLaw wall;
+};
+
+// Per particle of [begin, end): its pairs in a fixed order (own pairs by
+// partner, then the reverse index by first particle), the walls, the kick.
+void gather_kick_kernel(long begin, long end, const GatherKernelArgs& a,
+                        const int* __restrict start, const int* __restrict rev_start,
+                        const int* __restrict rev, const double* __restrict pfx,
+                        const double* __restrict pfy, const double* __restrict pft,
+                        const double* __restrict x, const double* __restrict y,
+                        double* __restrict vx, double* __restrict vy, double* __restrict w,
+                        double* __restrict fxo, double* __restrict fyo, double* __restrict tqo,
+                        const double* __restrict ex, const double* __restrict ey,
+                        double* const* xw) {
+  const double h = a.h, hi = a.hi, hg = a.hg, r = a.r, W = a.width, H = a.height;
+  const double near = a.near;
+  const SteppedContactLaw law = a.wall;
+  double* __restrict xw0 = xw[0];
+  double* __restrict xw1 = xw[1];
+  double* __restrict xw2 = xw[2];
+  double* __restrict xw3 = xw[3];
+  for (long i = begin; i < end; ++i) {
+    double fx = 0.0, fy = 0.0, ft_sum = 0.0;
     const int own_end = start[i + 1], rev_end = rev_start[i + 1];
     for (int k = start[i]; k < own_end; ++k) {
       fx += pfx[k];
@@ -193,16 +200,16 @@ void Dem::gather_and_kick(Particles& p, double dt) {
       fy -= pfy[k];
       ft_sum += pft[k];
     }
-    tq = r * ft_sum;
-    // walls: left, right, bottom, top (normal from the particle to the wall).
-    // Only particles within r + skin of a wall can touch it this step or
-    // have left it since the last one (and so need their history reset).
+    double tq = r * ft_sum;
+    // walls: left, right, bottom, top. Only particles within r + skin of a
+    // wall can touch it this step or have left it since the last one (and so
+    // need their history reset).
     const double xi_ = x[i], yi = y[i];
     if (xi_ < near || xi_ > W - near || yi < near || yi > H - near) {
-      wall_contact(law, r - xi_, -1.0, 0.0, vx[i], vy[i], w[i], r, xw[0][i], fx, fy, tq);
-      wall_contact(law, xi_ + r - W, 1.0, 0.0, vx[i], vy[i], w[i], r, xw[1][i], fx, fy, tq);
-      wall_contact(law, r - yi, 0.0, -1.0, vx[i], vy[i], w[i], r, xw[2][i], fx, fy, tq);
-      wall_contact(law, yi + r - H, 0.0, 1.0, vx[i], vy[i], w[i], r, xw[3][i], fx, fy, tq);
+      wall_contact(law, r - xi_, -1.0, 0.0, vx[i], vy[i], w[i], r, xw0[i], fx, fy, tq);
+      wall_contact(law, xi_ + r - W, 1.0, 0.0, vx[i], vy[i], w[i], r, xw1[i], fx, fy, tq);
+      wall_contact(law, r - yi, 0.0, -1.0, vx[i], vy[i], w[i], r, xw2[i], fx, fy, tq);
+      wall_contact(law, yi + r - H, 0.0, 1.0, vx[i], vy[i], w[i], r, xw3[i], fx, fy, tq);
     }
     fxo[i] = fx;
     fyo[i] = fy;
@@ -210,6 +217,70 @@ void Dem::gather_and_kick(Particles& p, double dt) {
     vx[i] += h * (fx + ex[i]);
     vy[i] += h * (fy + ey[i]) - hg;
     w[i] += hi * tq;
+  }
+}
+
+}  // namespace
+
+// v += dt/2 F/m, omega += dt/2 T/I, x += dt v; track the largest
+// displacement since the last neighbour build.
+void Dem::kick_drift(Particles& p, double dt) {
+  const long n = static_cast<long>(p.size());
+  const double h = 0.5 * dt / mass_, hi = 0.5 * dt / inertia_, hg = 0.5 * dt * gravity_;
+  const bool have_ref = list_.x_ref().size() == p.size();
+  const double* x0 = have_ref ? list_.x_ref().data() : nullptr;
+  const double* y0 = have_ref ? list_.y_ref().data() : nullptr;
+  double disp2 = 0.0;
+#pragma omp parallel reduction(max : disp2)
+  {
+    const auto [begin, end] = thread_share(n);
+    disp2 = kick_drift_kernel(begin, end, dt, h, hi, hg, p.x.data(), p.y.data(), p.vx.data(),
+                              p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
+                              p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), x0, y0);
+  }
+  max_disp2_ = disp2;
+}
+
+// Force of every listed pair, once per pair, into per-pair storage.
+void Dem::compute_contact_forces(Particles& p, double dt) {
+  const long np = static_cast<long>(list_.pair_count());
+  pfx_.resize(np);
+  pfy_.resize(np);
+  pft_.resize(np);
+  const double d = diameter_;
+  const double reach = 2.0 * d + 4.0 * std::sqrt(list_.rebuild_displacement2());  // 2d + 2 skin
+  const PairKernelArgs args{d, radius_, 0.25 * reach * reach * dt * dt, at_step(pair_, dt)};
+#pragma omp parallel
+  {
+    const auto [begin, end] = thread_share(np);
+    pair_force_kernel(begin, end, args, list_.firsts(), list_.partners(), p.x.data(),
+                      p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), list_.history(),
+                      pfx_.data(), pfy_.data(), pft_.data());
+  }
+}
+
+// Per particle: pair forces in a fixed order, walls, then the second kick.
+void Dem::gather_and_kick(Particles& p, double dt) {
+  const long n = static_cast<long>(p.size());
+  // A particle moves less than skin/2 between neighbour builds, so less than
+  // the skin in one step.
+  const GatherKernelArgs args{0.5 * dt / mass_,
+                              0.5 * dt / inertia_,
+                              0.5 * dt * gravity_,
+                              radius_,
+                              box_.width,
+                              box_.height,
+                              radius_ + 2.0 * std::sqrt(list_.rebuild_displacement2()),
+                              at_step(wall_, dt)};
+  double* xw[4] = {p.xi_wall[0].data(), p.xi_wall[1].data(), p.xi_wall[2].data(),
+                   p.xi_wall[3].data()};
+#pragma omp parallel
+  {
+    const auto [begin, end] = thread_share(n);
+    gather_kick_kernel(begin, end, args, list_.start_array(), list_.rev_start_array(),
+                       list_.rev_pairs(), pfx_.data(), pfy_.data(), pft_.data(), p.x.data(),
+                       p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(),
+                       p.fy.data(), p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), xw);
   }
 }
 

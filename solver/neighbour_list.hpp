@@ -41,6 +41,7 @@ class NeighbourList {
   const int* rev_pairs() const { return rev_pair_.data(); }
   const int* rev_start_array() const { return rev_start_.data(); }
   int first_of(std::size_t k) const { return i_[k]; }
+  const int* firsts() const { return i_.data(); }
 
   // Tangential spring history of pair k, m.
   double* history() { return xi_.data(); }
