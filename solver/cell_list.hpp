@@ -17,6 +17,10 @@ class CellList {
   // Bin n particles. Points outside the box go to the nearest edge cell
   // (binning only: the physics checks the domain itself).
   void build(const double* x, const double* y, std::size_t n);
+  void reserve(std::size_t n) {
+    cell_.reserve(n);
+    items_.reserve(n);
+  }
 
   int nx() const { return nx_; }
   int ny() const { return ny_; }

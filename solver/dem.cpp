@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 namespace bubblebed {
 
@@ -24,10 +23,16 @@ Dem::Dem(const Derived& d, double diameter, double gravity, DemGeometry box, dou
       wall_(d.wall),
       list_(box.width, box.height, diameter, skin),
       sort_cells_(box.width, box.height, diameter + skin) {
-  pfx_.reserve(8 * n);
-  pfy_.reserve(8 * n);
-  pft_.reserve(8 * n);
-  saved_history_.reserve(4 * n);
+  pfx_.reserve(kPairsPerParticle * n);
+  pfy_.reserve(kPairsPerParticle * n);
+  pft_.reserve(kPairsPerParticle * n);
+  saved_history_.reserve(kPairsPerParticle * n);
+  list_.reserve(n, kPairsPerParticle);
+  sort_cells_.reserve(n);
+  order_.reserve(n);
+  inverse_.reserve(n);
+  iscratch_.reserve(n);
+  scratch_.reserve(n);
 }
 
 
@@ -77,10 +82,20 @@ void Dem::sort_particles(Particles& p) {
 // pointers after every store and runs some 7% slower, measured).
 namespace {
 
-// This thread's share [begin, end) of n items, in static blocks.
-std::pair<long, long> thread_share(long n) {
-  const long threads = omp_get_num_threads(), t = omp_get_thread_num();
-  return {n * t / threads, n * (t + 1) / threads};
+// Runs kernel(begin, end) on each thread's share of [0, n), in static
+// blocks, and returns the largest of the values the kernels return. With
+// one thread it calls the kernel directly: libgomp allocates for every
+// single-thread parallel region, and the step loop must not allocate.
+template <class Kernel>
+double for_thread_shares(long n, Kernel&& kernel) {
+  if (omp_get_max_threads() == 1) return kernel(0L, n);
+  double result = 0.0;
+#pragma omp parallel reduction(max : result)
+  {
+    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
+    result = kernel(n * t / threads, n * (t + 1) / threads);
+  }
+  return result;
 }
 
 // v += dt/2 F/m, omega += dt/2 T/I, x += dt v. Returns the largest squared
@@ -230,15 +245,11 @@ void Dem::kick_drift(Particles& p, double dt) {
   const bool have_ref = list_.x_ref().size() == p.size();
   const double* x0 = have_ref ? list_.x_ref().data() : nullptr;
   const double* y0 = have_ref ? list_.y_ref().data() : nullptr;
-  double disp2 = 0.0;
-#pragma omp parallel reduction(max : disp2)
-  {
-    const auto [begin, end] = thread_share(n);
-    disp2 = kick_drift_kernel(begin, end, dt, h, hi, hg, p.x.data(), p.y.data(), p.vx.data(),
-                              p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
-                              p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), x0, y0);
-  }
-  max_disp2_ = disp2;
+  max_disp2_ = for_thread_shares(n, [&](long begin, long end) {
+    return kick_drift_kernel(begin, end, dt, h, hi, hg, p.x.data(), p.y.data(), p.vx.data(),
+                             p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
+                             p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), x0, y0);
+  });
 }
 
 // Force of every listed pair, once per pair, into per-pair storage.
@@ -250,13 +261,12 @@ void Dem::compute_contact_forces(Particles& p, double dt) {
   const double d = diameter_;
   const double reach = 2.0 * d + 4.0 * std::sqrt(list_.rebuild_displacement2());  // 2d + 2 skin
   const PairKernelArgs args{d, radius_, 0.25 * reach * reach * dt * dt, at_step(pair_, dt)};
-#pragma omp parallel
-  {
-    const auto [begin, end] = thread_share(np);
+  for_thread_shares(np, [&](long begin, long end) {
     pair_force_kernel(begin, end, args, list_.firsts(), list_.partners(), p.x.data(),
                       p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), list_.history(),
                       pfx_.data(), pfy_.data(), pft_.data());
-  }
+    return 0.0;
+  });
 }
 
 // Per particle: pair forces in a fixed order, walls, then the second kick.
@@ -274,14 +284,13 @@ void Dem::gather_and_kick(Particles& p, double dt) {
                               at_step(wall_, dt)};
   double* xw[4] = {p.xi_wall[0].data(), p.xi_wall[1].data(), p.xi_wall[2].data(),
                    p.xi_wall[3].data()};
-#pragma omp parallel
-  {
-    const auto [begin, end] = thread_share(n);
+  for_thread_shares(n, [&](long begin, long end) {
     gather_kick_kernel(begin, end, args, list_.start_array(), list_.rev_start_array(),
                        list_.rev_pairs(), pfx_.data(), pfy_.data(), pft_.data(), p.x.data(),
                        p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(),
                        p.fy.data(), p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), xw);
-  }
+    return 0.0;
+  });
 }
 
 double Dem::kinetic_energy(const Particles& p) const {

@@ -44,6 +44,9 @@ class Dem {
   long step_count() const { return step_count_; }
   void set_step_count(long s) { step_count_ = s; }
   static constexpr long kSortInterval = 500;
+  // Room reserved per particle for listed pairs (j > i within d + skin: 3 in
+  // a hexagonal packing); more is allowed, at the cost of an allocation.
+  static constexpr std::size_t kPairsPerParticle = 8;
 
   double radius() const { return radius_; }
   double mass() const { return mass_; }

@@ -11,6 +11,16 @@ NeighbourList::NeighbourList(double width, double height, double diameter, doubl
       cutoff2_((diameter + skin) * (diameter + skin)),
       cells_(width, height, diameter + skin) {}
 
+void NeighbourList::reserve(std::size_t n, std::size_t pairs_per_particle) {
+  const std::size_t pairs = n * pairs_per_particle;
+  for (auto* v : {&start_, &old_start_, &rev_start_}) v->reserve(n + 1);
+  for (auto* v : {&j_, &i_, &old_j_, &rev_pair_}) v->reserve(pairs);
+  for (auto* v : {&xi_, &old_xi_}) v->reserve(pairs);
+  x0_.reserve(n);
+  y0_.reserve(n);
+  cells_.reserve(n);
+}
+
 namespace {
 
 // Insertion sort of a short list of partners (a particle has few).

@@ -21,6 +21,10 @@ class NeighbourList {
  public:
   NeighbourList(double width, double height, double diameter, double skin);
 
+  // Reserve room for n particles and up to pairs_per_particle pairs each, so
+  // that builds within that allocate nothing.
+  void reserve(std::size_t n, std::size_t pairs_per_particle);
+
   // Rebuild the list from positions, carrying over history.
   void build(const double* x, const double* y, std::size_t n);
   // Drop the list, so that the next build starts every pair from zero

@@ -1,0 +1,73 @@
+// The DEM step loop does not allocate: after a warm-up (buffers at their
+// high-water mark), many steps with rebuilds and sorts make no call to
+// malloc, with one thread and with two. Counted by interposing malloc and
+// friends (glibc), which catches operator new and libgomp alike.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <atomic>
+#include <cstddef>
+
+#include "dem.hpp"
+#include "packing.hpp"
+
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+}
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+extern "C" void* malloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t n, std::size_t m) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, m);
+}
+extern "C" void* realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+extern "C" void* memalign(std::size_t a, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(a, n);
+}
+
+using namespace bubblebed;
+
+namespace {
+
+long allocations_in_steps(int threads) {
+  omp_set_num_threads(threads);
+  Case c;
+  c.particle_count = 600;
+  c.domain_width = 0.03;
+  c.domain_height = 0.1;
+  Particles p = insert_random(c);
+  Dem dem(c, p.size());
+  const double dt = derive(c).dem_substep;
+  for (int s = 0; s < 3000; ++s) dem.step(p, dt);  // falling bed: buffers grow to their peak
+  const std::size_t builds = dem.neighbours().builds();
+  const long before = g_allocations.load();
+  for (int s = 0; s < 3000; ++s) dem.step(p, dt);
+  const long made = g_allocations.load() - before;
+  EXPECT_GT(dem.neighbours().builds(), builds + 5) << "the loop did rebuild and sort";
+  return made;
+}
+
+}  // namespace
+
+TEST(NoAllocation, DemStepLoopOneThread) { EXPECT_EQ(allocations_in_steps(1), 0); }
+
+TEST(NoAllocation, DemStepLoopTwoThreads) {
+  if (omp_get_num_procs() < 2) GTEST_SKIP() << "one core";
+  EXPECT_EQ(allocations_in_steps(2), 0);
+  omp_set_num_threads(omp_get_num_procs());
+}
