@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 add_subdirectory(solver)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,4 +1,4 @@
-// The DEM step loop does not allocate: after a warm-up (buffers at their
+// The DEM and gas step loops do not allocate: after a warm-up (buffers at their
 // high-water mark), many steps with rebuilds and sorts make no call to
 // malloc, with one thread and with two. Counted by interposing malloc and
 // friends (glibc), which catches operator new and libgomp alike.
@@ -9,7 +9,10 @@
 #include <atomic>
 #include <cstddef>
 
+#include <cmath>
+
 #include "dem.hpp"
+#include "gas_solver.hpp"
 #include "packing.hpp"
 
 extern "C" {
@@ -70,4 +73,49 @@ TEST(NoAllocation, DemStepLoopTwoThreads) {
   if (omp_get_num_procs() < 2) GTEST_SKIP() << "one core";
   EXPECT_EQ(allocations_in_steps(2), 0);
   omp_set_num_threads(omp_get_num_procs());
+}
+
+// The gas step loop does not allocate either (gas_solver.hpp): a bed-like
+// moving porosity, default parameters, after 50 warm-up steps; then with a
+// forced refactorisation of the pressure preconditioner path (BDF2, van Leer).
+
+namespace {
+
+long allocations_in_gas_steps(bubblebed::GasParameters prm) {
+  using namespace bubblebed;
+  const Grid g(20, 108, 0.09, 0.5);
+  GasSolver gas(g, prm);
+  CellField eps(g), eps_old(g);
+  XFaceField bx(g, 300.0), up(g);
+  YFaceField by(g, 300.0), vp(g);
+  auto bump = [&](int n) {
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const double x = g.x_centre(i) - 0.045, y = g.y_centre(j) - 0.03 - 2.5e-5 * n;
+        eps(i, j) = 1.0 - 0.4 * std::exp(-(x * x + y * y) / 1e-4);
+      }
+  };
+  bump(0);
+  for (int n = 1; n <= 50; ++n) {
+    eps_old = eps;
+    bump(n);
+    gas.step({eps, eps_old, bx, by, up, vp, 5e-5});
+  }
+  const long before = g_allocations.load();
+  for (int n = 51; n <= 1050; ++n) {
+    eps_old = eps;
+    bump(n);
+    gas.step({eps, eps_old, bx, by, up, vp, 5e-5});
+  }
+  return g_allocations.load() - before;
+}
+
+}  // namespace
+
+TEST(NoAllocation, GasStepLoop) {
+  EXPECT_EQ(allocations_in_gas_steps(bubblebed::GasParameters{}), 0);
+  bubblebed::GasParameters prm;
+  prm.time_scheme = bubblebed::TimeScheme::BDF2;
+  prm.convection = bubblebed::ConvectionScheme::VanLeer;
+  EXPECT_EQ(allocations_in_gas_steps(prm), 0);
 }
