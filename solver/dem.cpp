@@ -353,15 +353,4 @@ void Dem::contacts_per_particle(const Particles& p, std::vector<int>& out) const
               (p.y[i] + radius_ > box_.height);
 }
 
-std::size_t Dem::contact_count(const Particles& p) const {
-  std::size_t count = 0;
-  const double d2 = diameter_ * diameter_;
-  for (std::size_t k = 0; k < list_.pair_count(); ++k) {
-    const int i = list_.first_of(k), j = list_.partner(k);
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-    count += dx * dx + dy * dy < d2;
-  }
-  return count;
-}
-
 }  // namespace bubblebed

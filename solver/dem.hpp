@@ -35,7 +35,7 @@ class Dem {
 
   // Advance by one step of dt (s). Rebuilds the neighbour list if needed.
   void step(Particles& p, double dt);
-  // Force the next step to rebuild (after positions changed by hand).
+  // Force the next step to rebuild (after positions were changed by hand).
   void invalidate_neighbours() { need_build_ = true; }
 
   // Steps taken; the particles are sorted by cell (storage order changes,
@@ -60,7 +60,6 @@ class Dem {
   double kinetic_energy(const Particles& p) const;   // J, translation + rotation
   double potential_energy(const Particles& p) const; // J, gravity + springs (normal and tangential)
   double max_overlap(const Particles& p) const;      // m, pairs and walls
-  std::size_t contact_count(const Particles& p) const;  // pairs in contact
   // Contacts touching particle i (pairs and walls), into out[i].
   void contacts_per_particle(const Particles& p, std::vector<int>& out) const;
 
@@ -76,7 +75,6 @@ class Dem {
   SpringDashpot pair_, wall_;
   NeighbourList list_;
   bool need_build_ = true;
-  bool have_forces_ = false;
   std::vector<double> pfx_, pfy_, pft_;   // per-pair force on the first particle, F_t
   double max_disp2_ = 0.0;
   long step_count_ = 0;
