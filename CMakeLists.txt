@@ -13,12 +13,29 @@ if(BUBBLEBED_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
-# sqrt without the errno branch (bubblebed never reads errno).
-add_compile_options(-fno-math-errno)
+# sqrt without the errno branch (bubblebed never reads errno), and no
+# floating-point traps (never enabled), so that loops with max/select
+# vectorise. Neither changes a computed value.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+
+# render/: Debian's VTK 9.1 (built for X only) drawn into an OSMesa context.
+# VTK's CMake files name MPI::MPI_C; bubblebed uses no MPI (and enables no
+# C language for FindMPI), so an empty target stands in when none exists.
+if(NOT TARGET MPI::MPI_C)
+  add_library(MPI::MPI_C INTERFACE IMPORTED)
+endif()
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  ChartsCore CommonCore CommonDataModel FiltersCore IOImage IOMovie IOOggTheora
+  IOXML IOXMLParser RenderingAnnotation RenderingContext2D
+  RenderingContextOpenGL2 RenderingCore RenderingFreeType RenderingOpenGL2
+  ViewsContext2D)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+find_package(PNG REQUIRED)
 
 add_subdirectory(solver)
 add_subdirectory(render)

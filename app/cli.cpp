@@ -11,7 +11,9 @@
 #include "bench_command.hpp"
 #include "case_fields.hpp"
 #include "case_options.hpp"
+#include "analyze_command.hpp"
 #include "pack_command.hpp"
+#include "run_command.hpp"
 
 namespace bubblebed {
 namespace {
@@ -49,6 +51,19 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   auto* pack = app.add_subcommand("pack", "insert and settle the bed, write pack_file");
   add_case_options(*pack, c);
   pack->fallthrough();  // --case after the subcommand
+  auto* run = app.add_subcommand(
+      "run", "fluidize the packed bed (packing first if pack_file is absent) to end_time; "
+             "writes run_dir/{case.toml, diagnostics.csv, checkpoint.bbck, summary.txt}");
+  add_case_options(*run, c);
+  run->fallthrough();
+  bool run_restart = false, run_overwrite = false;
+  run->add_flag("--restart", run_restart, "continue the run in run_dir from its checkpoint");
+  run->add_flag("--overwrite", run_overwrite, "replace a run already in run_dir");
+  auto* analyze = app.add_subcommand(
+      "analyze", "signals of a run against the experiment and the paper: range, dominant "
+                 "frequency, cycles; writes RUN_DIR/analysis.{md,csv}");
+  std::string analyze_dir;
+  analyze->add_option("run_dir", analyze_dir, "run directory (of bubblebed run)")->required();
   auto* bench = app.add_subcommand("bench", "benchmarks that print figures");
   bench->require_subcommand(1);
   auto* bench_dem = bench->add_subcommand("dem", "ns per particle-step of the settled bed");
@@ -88,6 +103,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (e.get_exit_code() != 0) err << "error: ";
     return app.exit(e, out, err) == 0 ? 0 : 2;
   }
+  if (analyze->parsed()) return analyze_command(analyze_dir, out, err);
   if (show_case->parsed() && !resolved) {
     out << default_case_toml();
     return 0;
@@ -105,6 +121,16 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (c.threads > 0) omp_set_num_threads(c.threads);
   try {
     if (pack->parsed()) return pack_command(c, out, err);
+    if (run->parsed()) {
+      if (run_restart && run_overwrite) {
+        err << "error: --restart and --overwrite exclude each other\n";
+        return 2;
+      }
+      return run_command(c, run_restart    ? RunStart::Restart
+                            : run_overwrite ? RunStart::Overwrite
+                                            : RunStart::Fresh,
+                         out, err);
+    }
     if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, bench_repeats, out, err);
   } catch (const CaseError& e) {
     err << "error: " << e.what() << "\n";

@@ -2,3 +2,10 @@
 #   bench_gas: one gas step (SIMPLER) on the paper's 20 x 108 grid
 add_executable(bench_gas bench_gas.cpp)
 target_link_libraries(bench_gas PRIVATE bubblebed_solver)
+#   bench_render: ms per 1280 x 720 frame of each scene (4080 particles)
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE bubblebed_glx_shim bubblebed_render)
+set_target_properties(bench_render PROPERTIES ENABLE_EXPORTS ON)
+#   bench_coupling: the coupling kernels on the settled default bed
+add_executable(bench_coupling bench_coupling.cpp)
+target_link_libraries(bench_coupling PRIVATE bubblebed_solver)

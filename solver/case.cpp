@@ -73,6 +73,24 @@ void check_dem_step(const Case& c) {
   }
 }
 
+// Cells of at least one particle diameter (the disc-overlap split assumes
+// it); MODEL.md section 7 asks for about 3 d_p (a warning, derived.cpp).
+void check_grid(const Case& c) {
+  const double dx = c.domain_width / c.grid_nx, dy = c.domain_height / c.grid_ny;
+  if (dx < c.particle_diameter) {
+    std::ostringstream r;
+    r << "<= " << static_cast<int>(c.domain_width / c.particle_diameter)
+      << " (cells at least one particle diameter wide)";
+    out_of_range("grid_nx", c.grid_nx, r.str().c_str(), "-");
+  }
+  if (dy < c.particle_diameter) {
+    std::ostringstream r;
+    r << "<= " << static_cast<int>(c.domain_height / c.particle_diameter)
+      << " (cells at least one particle diameter high)";
+    out_of_range("grid_ny", c.grid_ny, r.str().c_str(), "-");
+  }
+}
+
 }  // namespace
 
 void Case::validate() const {
@@ -93,9 +111,31 @@ void Case::validate() const {
   require_positive("gas_density", gas_density, "kg/m3");
   require_positive("gas_viscosity", gas_viscosity, "Pa s");
   require_non_negative("inlet_velocity", inlet_velocity, "m/s");
+  if (grid_nx < 3) out_of_range("grid_nx", grid_nx, ">= 3", "-");
+  if (grid_ny < 3) out_of_range("grid_ny", grid_ny, ">= 3", "-");
+  check_grid(*this);
+  require_positive("domain_depth", domain_depth, "d_p");
+  if (gas_convection != "power_law" && gas_convection != "hybrid" && gas_convection != "upwind" &&
+      gas_convection != "van_leer")
+    throw CaseError("gas_convection = \"" + gas_convection +
+                    "\" is not a scheme: must be power_law, hybrid, upwind or van_leer");
+  require_positive("gas_mass_tolerance", gas_mass_tolerance, "-");
+  if (gas_max_outer_iterations < 1)
+    out_of_range("gas_max_outer_iterations", gas_max_outer_iterations, ">= 1", "-");
+  if (coupling != "decoupled" && coupling != "coupled")
+    throw CaseError("coupling = \"" + coupling + "\" is not a scheme: must be decoupled or coupled");
   require_positive("kernel_length", kernel_length, "d_p");
   require_positive("kernel_lambda", kernel_lambda, "-");
   require_in_open("porosity_min", porosity_min, 0.0, 1.0, "-");
+  if (local_porosity_interval < 1)
+    out_of_range("local_porosity_interval", local_porosity_interval, ">= 1", "-");
+  require_positive("end_time", end_time, "s");
+  if (run_dir.empty()) throw CaseError("run_dir is empty: must be a directory path");
+  if (!(diagnostics_interval >= cfd_dt) || !std::isfinite(diagnostics_interval))
+    out_of_range("diagnostics_interval", diagnostics_interval, ">= cfd_dt", "s");
+  require_positive("checkpoint_interval", checkpoint_interval, "s");
+  require_in_open("probe_height", probe_height, 0.0, domain_height, "m");
+  require_in_open("bubble_porosity", bubble_porosity, 0.0, 1.0, "-");
   require_in_open("pack_fill_fraction", pack_fill_fraction, 0.0, kMaxInsertionAreaFraction, "-");
   require_positive("pack_ke_threshold", pack_ke_threshold, "J");
   require_non_negative("pack_max_speed", pack_max_speed, "m/s");

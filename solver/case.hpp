@@ -44,11 +44,29 @@ struct Case {
   double gas_density = 1.28;       // kg/m3
   double gas_viscosity = 1.7e-5;   // Pa s
   double inlet_velocity = 0.9;     // m/s, superficial [choice: the experiment's]
+  int grid_nx = 20;                // cells across, dx = W / nx [choice: about 3 d_p]
+  int grid_ny = 108;               // cells up, dy = H / ny
+  double domain_depth = 1.0;       // d_p, depth of the 2D bed [choice]
+  std::string gas_convection = "power_law";  // power_law, hybrid, upwind, van_leer
+  double gas_mass_tolerance = 1e-5;  // -, SIMPLER mass residual / (rho_g U W)
+  int gas_max_outer_iterations = 50; // -, SIMPLER outer iterations per step
+
+  // Interaction (MODEL.md sections 3, 4).
+  std::string coupling = "decoupled";  // "decoupled" (the paper's) or "coupled" (classic)
 
   // Decoupled drag (eqs 1-3).
   double kernel_length = 2.5;      // d_p, smoothing length l = h
   double kernel_lambda = 1.12;     // -, multiplier lambda
   double porosity_min = 0.475;     // -, floor eps_min (the paper's eps_mf)
+  int local_porosity_interval = 1; // CFD steps between kernel sums
+
+  // The run (bubblebed run).
+  double end_time = 6.0;               // s, simulated
+  std::string run_dir = "out/run";     // output directory
+  double diagnostics_interval = 1e-3;  // s, rows of diagnostics.csv
+  double checkpoint_interval = 0.5;    // s, periodic checkpoints
+  double probe_height = 0.045;         // m, the measuring line above the distributor
+  double bubble_porosity = 0.8;        // -, eps_g above which a cell is bubble
 
   // Packing stage.
   std::uint64_t pack_seed = 1;          // -, random insertion seed

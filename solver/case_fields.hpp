@@ -31,9 +31,31 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("gas_density", c.gas_density, "gas density rho_g [kg/m3]");
   f("gas_viscosity", c.gas_viscosity, "gas dynamic viscosity mu_g [Pa s]");
   f("inlet_velocity", c.inlet_velocity, "superficial inlet velocity U [m/s]");
+  f("grid_nx", c.grid_nx, "gas cells across the bed [-], >= 3, dx >= d_p");
+  f("grid_ny", c.grid_ny, "gas cells up the bed [-], >= 3, dy >= d_p");
+  f("domain_depth", c.domain_depth, "depth of the 2D bed [d_p], > 0");
+  f("gas_convection", c.gas_convection,
+    "gas convection scheme: power_law, hybrid, upwind or van_leer");
+  f("gas_mass_tolerance", c.gas_mass_tolerance,
+    "SIMPLER stops when the mass residual over rho_g U W is below [-], > 0");
+  f("gas_max_outer_iterations", c.gas_max_outer_iterations,
+    "SIMPLER outer iterations per step before the run stops [-], >= 1");
+  f("coupling", c.coupling,
+    "interaction scheme: decoupled (the paper's: local-porosity drag, grid-scale Gidaspow "
+    "source) or coupled (classic: source = sum of particle drags)");
   f("kernel_length", c.kernel_length, "kernel smoothing length l [d_p]");
   f("kernel_lambda", c.kernel_lambda, "local porosity multiplier lambda [-]");
   f("porosity_min", c.porosity_min, "porosity floor eps_min [-], in (0, 1)");
+  f("local_porosity_interval", c.local_porosity_interval,
+    "CFD steps between local-porosity kernel sums [-], >= 1");
+  f("end_time", c.end_time, "simulated time of bubblebed run [s], > 0");
+  f("run_dir", c.run_dir, "output directory of bubblebed run [path]");
+  f("diagnostics_interval", c.diagnostics_interval,
+    "simulated time between rows of diagnostics.csv [s], >= cfd_dt");
+  f("checkpoint_interval", c.checkpoint_interval, "simulated time between checkpoints [s], > 0");
+  f("probe_height", c.probe_height,
+    "height of the measuring line (solids fraction, pressure) [m], in (0, H)");
+  f("bubble_porosity", c.bubble_porosity, "eps_g above which a cell counts as bubble [-]");
   f("pack_seed", c.pack_seed, "random seed of the particle insertion [-]");
   f("pack_fill_fraction", c.pack_fill_fraction,
     "area fraction of the insertion region [-], in (0, 0.5)");

@@ -37,7 +37,7 @@ void get(std::ifstream& in, T& v, const std::string& path) {
 }  // namespace
 
 void write_checkpoint(const std::string& path, const Case& c, const Particles& p,
-                      const Dem& dem, const CheckpointHeader& h) {
+                      const Dem& dem, const CheckpointHeader& h, const std::string& payload) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -64,6 +64,8 @@ void write_checkpoint(const std::string& path, const Case& c, const Particles& p
       put(out, static_cast<std::int32_t>(nl.partner(k)));
       put(out, nl.history()[k]);
     }
+    put(out, static_cast<std::int64_t>(payload.size()));
+    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
     out.flush();
     if (!out) throw std::runtime_error("error writing checkpoint " + tmp);
   }
@@ -71,7 +73,8 @@ void write_checkpoint(const std::string& path, const Case& c, const Particles& p
     throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
-CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particles& p, Dem& dem) {
+CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particles& p, Dem& dem,
+                                 std::string* payload) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open checkpoint " + path);
   char magic[8];
@@ -81,7 +84,7 @@ CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particl
   std::uint32_t version = 0, reserved = 0;
   get(in, version, path);
   get(in, reserved, path);
-  if (version != kCheckpointVersion) {
+  if (version != kCheckpointVersion && version != 1) {
     std::ostringstream msg;
     msg << "checkpoint " << path << ": version " << version << ", this build reads version "
         << kCheckpointVersion;
@@ -126,6 +129,17 @@ CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particl
     if (!dem.neighbours().set_history(i, j, xi))
       throw std::runtime_error("checkpoint " + path + ": contact history of a pair not in contact");
   }
+  std::string bytes;
+  if (version >= 2) {
+    std::int64_t size = 0;
+    get(in, size, path);
+    if (size < 0 || size > (std::int64_t{1} << 34))
+      throw std::runtime_error("checkpoint " + path + ": bad payload size");
+    bytes.resize(static_cast<std::size_t>(size));
+    if (size > 0 && !in.read(bytes.data(), size))
+      throw std::runtime_error("checkpoint " + path + ": file ends early (truncated?)");
+  }
+  if (payload) *payload = std::move(bytes);
   if (in.peek() != std::char_traits<char>::eof())
     throw std::runtime_error("checkpoint " + path + ": trailing bytes after the state "
                              "(written by another version?)");

@@ -51,6 +51,7 @@ inline double paper_wen_yu_beta(double fluid_volume_fraction, double slip_speed,
   const double eps = fluid_volume_fraction;
   const double d = particle_diameter;
   const double solid = 1.0 - eps;
+  if (solid <= 0.0) return 0.0;  // no particles (and no pow() to pay for)
   // 18 (1 - eps) mu eps^-2.65 / d^2
   const double viscous = 18.0 * solid * dynamic_viscosity * std::pow(eps, -2.65) / (d * d);
   // 2.7 (1 - eps) mu^0.313 rho^0.687 |u - v|^0.687 / (d^1.313 eps^1.963)

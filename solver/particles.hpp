@@ -21,6 +21,10 @@ struct Particles {
   // (left, right, bottom, top), m.
   std::vector<double> xi_wall[4];
   std::vector<int> id;               // identity, 0 .. n-1
+  // Coupling results kept per particle (not DEM state, not in the particle
+  // checkpoint): the local porosity of eq (3) and the drag of eq (4).
+  std::vector<double> local_porosity;  // -
+  std::vector<double> drag_x, drag_y;  // N
 
   std::size_t size() const { return x.size(); }
 
@@ -34,8 +38,16 @@ struct Particles {
             &xi_wall[0], &xi_wall[1], &xi_wall[2], &xi_wall[3]};
   }
 
+  std::array<std::vector<double>*, 3> coupling_arrays() {
+    return {&local_porosity, &drag_x, &drag_y};
+  }
+  std::array<const std::vector<double>*, 3> coupling_arrays() const {
+    return {&local_porosity, &drag_x, &drag_y};
+  }
+
   void resize(std::size_t n) {
     for (auto* v : double_arrays()) v->assign(n, 0.0);
+    for (auto* v : coupling_arrays()) v->assign(n, 0.0);
     id.resize(n);
     for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<int>(i);
   }
@@ -45,10 +57,13 @@ struct Particles {
   void permute(const int* order, std::vector<double>& scratch, std::vector<int>& iscratch) {
     const std::size_t n = size();
     scratch.resize(n);
-    for (auto* v : double_arrays()) {
+    const auto reorder = [&](std::vector<double>* v) {
+      if (v->size() != n) return;
       for (std::size_t k = 0; k < n; ++k) scratch[k] = (*v)[order[k]];
       v->swap(scratch);
-    }
+    };
+    for (auto* v : double_arrays()) reorder(v);
+    for (auto* v : coupling_arrays()) reorder(v);
     iscratch.resize(n);
     for (std::size_t k = 0; k < n; ++k) iscratch[k] = id[order[k]];
     id.swap(iscratch);

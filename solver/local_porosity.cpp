@@ -1,0 +1,130 @@
+#include "local_porosity.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernel.hpp"
+
+namespace bubblebed {
+namespace {
+
+// Sum over j in [j0, j1) of shape(|r_i - r_j| / l), also added to acc[j].
+// Compiled twice, for x86-64-v3 (AVX2, 4 doubles a vector) and the
+// baseline (SSE2), chosen at run time: -march=native stays an opt-in.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+double pair_row(double xi, double yi, const double* __restrict xs, const double* __restrict ys,
+                double* __restrict acc, int j0, int j1, double inv_l) {
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (int j = j0; j < j1; ++j) {
+    const double dx = xs[j] - xi, dy = ys[j] - yi;
+    const double w = quintic_shape(std::sqrt(dx * dx + dy * dy) * inv_l);
+    acc[j] += w;
+    sum += w;
+  }
+  return sum;
+}
+
+}  // namespace
+
+LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_reserve)
+    : params_(p) {
+  const double min_cell = 0.5 * kQuinticSupport * p.smoothing_length;
+  ncx_ = std::max(1, static_cast<int>(p.width / min_cell));
+  ncy_ = std::max(1, static_cast<int>(p.height / min_cell));
+  cell_x_ = p.width / ncx_;
+  cell_y_ = p.height / ncy_;
+  inv_l_ = 1.0 / p.smoothing_length;
+  pair_factor_ = quintic_normalisation(p.smoothing_length) * M_PI / 6.0 * p.diameter * p.diameter;
+  start_.assign(static_cast<std::size_t>(ncx_) * ncy_ + 1, 0);
+  for (auto* v : {&xs_, &ys_, &acc_[0], &acc_[1], &solids_sum_}) v->reserve(n_reserve);
+  cell_of_.reserve(n_reserve);
+  order_.reserve(n_reserve);
+}
+
+// Counting sort of the particles into cells, row by row.
+void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
+  cell_of_.resize(n);
+  order_.resize(n);
+  xs_.resize(n);
+  ys_.resize(n);
+  std::fill(start_.begin(), start_.end(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = std::clamp(static_cast<int>(std::floor(x[i] / cell_x_)), 0, ncx_ - 1);
+    const int cy = std::clamp(static_cast<int>(std::floor(y[i] / cell_y_)), 0, ncy_ - 1);
+    cell_of_[i] = cx + ncx_ * cy;
+    ++start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  // stable placement: order_[k] is the particle at sorted position k
+  for (std::size_t i = 0; i < n; ++i) {
+    const int k = start_[cell_of_[i]]++;
+    order_[k] = static_cast<int>(i);
+  }
+  for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
+  start_[0] = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    xs_[k] = x[order_[k]];
+    ys_[k] = y[order_[k]];
+  }
+  // strip 0 holds the rows below split_row_, about half the particles
+  split_row_ = 0;
+  while (split_row_ < ncy_ && 2 * start_[ncx_ * (split_row_ + 1)] <= static_cast<int>(n))
+    ++split_row_;
+}
+
+// The pairs whose first particle lies in the rows of one strip.
+void LocalPorosity::sum_strip(int strip) {
+  std::vector<double>& acc = acc_[strip];
+  std::fill(acc.begin(), acc.end(), 0.0);
+  const int row0 = strip == 0 ? 0 : split_row_, row1 = strip == 0 ? split_row_ : ncy_;
+  long candidates = 0;
+  for (int cy = row0; cy < row1; ++cy) {
+    for (int cx = 0; cx < ncx_; ++cx) {
+      const int c = cx + ncx_ * cy;
+      const int left = std::max(cx - 2, 0), right = std::min(cx + 2, ncx_ - 1);
+      for (int i = start_[c]; i < start_[c + 1]; ++i) {
+        // own row: the rest of the own cell and the cells to the right
+        double sum = pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), i + 1,
+                              start_[right + ncx_ * cy + 1], inv_l_);
+        candidates += start_[right + ncx_ * cy + 1] - i - 1;
+        for (int r = cy + 1; r <= std::min(cy + 2, ncy_ - 1); ++r) {
+          const int j0 = start_[left + ncx_ * r], j1 = start_[right + ncx_ * r + 1];
+          sum += pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), j0, j1, inv_l_);
+          candidates += j1 - j0;
+        }
+        acc[i] += sum;
+      }
+    }
+  }
+  strip_candidates_[strip] = candidates;
+}
+
+void LocalPorosity::compute(const double* x, const double* y, std::size_t n, double* eps) {
+  bin(x, y, n);
+  acc_[0].resize(n);
+  acc_[1].resize(n);
+  solids_sum_.resize(n);
+  if (omp_get_max_threads() == 1) {
+    sum_strip(0);
+    sum_strip(1);
+  } else {
+#pragma omp parallel num_threads(2)
+    sum_strip(omp_get_thread_num());
+  }
+  candidates_ = strip_candidates_[0] + strip_candidates_[1];
+  // the self term W(0) and eq (3) with the floor
+  const double self = quintic_shape(0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double s = pair_factor_ * (self + acc_[0][k] + acc_[1][k]);
+    const int i = order_[k];
+    solids_sum_[i] = s;
+    eps[i] = std::max(1.0 - params_.lambda * s, params_.porosity_min);
+  }
+}
+
+}  // namespace bubblebed

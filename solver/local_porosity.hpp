@@ -1,0 +1,69 @@
+// The local porosity at each particle, eqs (1) and (3) of the paper
+// (MODEL.md section 3):
+//
+//   f_ij = W(|r_i - r_j|, l) (pi/6) d^2                                   (1)
+//   eps_i = 1 - lambda sum_j f_ij   (j = i included)                      (3)
+//
+// with the quintic kernel W of eq (2) (kernel.hpp), floored at eps_min.
+// (pi/6) d^2 is a sphere's volume over a layer d thick, so sum_j f_ij is a
+// 3D-like solids fraction. No wall correction (the paper's reading): a
+// kernel cut by a wall sees fewer neighbours.
+//
+// Method: the particles are binned into square-ish cells of side >= 1.5 l,
+// so the support 3 l of a particle lies within +-2 cells; binned by a
+// counting sort, the cells of one row are contiguous, so each particle
+// meets its neighbours in three contiguous index ranges (its own row to
+// the right, the two rows above) and every pair is evaluated once
+// (symmetric: W_ij adds to both sums). The pair loop has no branch (the
+// kernel is zero beyond 3 l) and vectorises.
+//
+// Threads: the cell rows are split into two strips of about n/2 particles
+// each, each with its own sums, added in a fixed order: the result is the
+// same for any thread count. No allocation after the first call.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace bubblebed {
+
+struct LocalPorosityParameters {
+  double width, height;      // m, the bed (particles slightly outside are binned at the edge)
+  double diameter;           // m, d_p
+  double smoothing_length;   // m, l
+  double lambda;             // -, the multiplier of eq (3)
+  double porosity_min;       // -, floor eps_min
+};
+
+class LocalPorosity {
+ public:
+  explicit LocalPorosity(const LocalPorosityParameters& p, std::size_t n_reserve = 0);
+
+  // eps_i of eq (3), floored at eps_min, for particles (x[i], y[i]), i < n.
+  void compute(const double* x, const double* y, std::size_t n, double* eps);
+
+  // sum_j f_ij of the last compute() (before lambda and the floor), per particle.
+  const std::vector<double>& solids_sum() const { return solids_sum_; }
+  const LocalPorosityParameters& parameters() const { return params_; }
+  // Pair distances evaluated by the last compute() (candidates, within 2 cells).
+  long candidate_pairs() const { return candidates_; }
+
+ private:
+  void bin(const double* x, const double* y, std::size_t n);
+  void sum_strip(int strip);
+
+  LocalPorosityParameters params_;
+  int ncx_, ncy_;
+  double cell_x_, cell_y_;     // m
+  double inv_l_;               // 1/m
+  double pair_factor_;         // alpha (pi/6) d^2: f_ij = pair_factor_ * shape(q)
+  std::vector<int> cell_of_, start_, order_;
+  std::vector<double> xs_, ys_;    // positions in cell order
+  std::vector<double> acc_[2];     // per-strip sums of shape(q_ij), cell order
+  std::vector<double> solids_sum_;
+  int split_row_ = 0;              // strip 0: rows < split_row_
+  long candidates_ = 0;
+  long strip_candidates_[2] = {0, 0};
+};
+
+}  // namespace bubblebed
