@@ -25,4 +25,6 @@ target_include_directories(bubblebed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(bubblebed_cli PUBLIC bubblebed_solver bubblebed_render CLI11::CLI11)
 
 add_executable(bubblebed main.cpp)
-target_link_libraries(bubblebed PRIVATE bubblebed_cli)
+# bubblebed_glx_shim + ENABLE_EXPORTS: headless VTK over OSMesa (render/glx_shim.cpp).
+target_link_libraries(bubblebed PRIVATE bubblebed_glx_shim bubblebed_cli)
+set_target_properties(bubblebed PROPERTIES ENABLE_EXPORTS ON)

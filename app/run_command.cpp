@@ -157,7 +157,10 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   }
   restore_signals();
   add(total, since_sample);
-  write_summary(c, sim, progress.elapsed(), total, sim.steps() - first, out);
+  if (sim.steps() > first)
+    write_summary(c, sim, progress.elapsed(), total, sim.steps() - first, out);
+  else
+    out << "run: already at t = " << sim.time() << " s >= end_time = " << c.end_time << " s\n";
   out << "run: wrote " << diagnostics << ", " << checkpoint << "\n";
   return 0;
 }

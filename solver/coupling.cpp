@@ -6,6 +6,7 @@
 
 #include "gas_interpolation.hpp"
 #include "gidaspow.hpp"
+#include "parallel_for.hpp"
 #include "particle_drag.hpp"
 
 namespace bubblebed {
@@ -132,19 +133,21 @@ void Coupling::coupled_face_sources(const Particles& p, const GasSolver& gas) {
   ux_shares_.resize(n);
   vy_shares_.resize(n);
   drag_coefficient_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const DiscShares sx = disc_shares(r, p.x[i], p.y[i], ux_axis_x_, ux_axis_y_);
-    const DiscShares sy = disc_shares(r, p.x[i], p.y[i], vy_axis_x_, vy_axis_y_);
-    double ui = 0.0, vi = 0.0;
-    for (int q = 0; q < 4; ++q) {
-      if (sx.w[q] != 0.0) ui += sx.w[q] * u[x_face_of(sx, q, nx)];
-      if (sy.w[q] != 0.0) vi += sy.w[q] * v[y_face_of(sy, q, nx)];
+  parallel_for(static_cast<long>(n), [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      const DiscShares sx = disc_shares(r, p.x[i], p.y[i], ux_axis_x_, ux_axis_y_);
+      const DiscShares sy = disc_shares(r, p.x[i], p.y[i], vy_axis_x_, vy_axis_y_);
+      double ui = 0.0, vi = 0.0;
+      for (int q = 0; q < 4; ++q) {
+        if (sx.w[q] != 0.0) ui += sx.w[q] * u[x_face_of(sx, q, nx)];
+        if (sy.w[q] != 0.0) vi += sy.w[q] * v[y_face_of(sy, q, nx)];
+      }
+      const double eps = interpolate_cells(g, grid_porosity_.porosity(), p.x[i], p.y[i]);
+      drag_coefficient_[i] = drag(eps, std::hypot(ui - p.vx[i], vi - p.vy[i]));
+      ux_shares_[i] = sx;
+      vy_shares_[i] = sy;
     }
-    const double eps = interpolate_cells(g, grid_porosity_.porosity(), p.x[i], p.y[i]);
-    drag_coefficient_[i] = drag(eps, std::hypot(ui - p.vx[i], vi - p.vy[i]));
-    ux_shares_[i] = sx;
-    vy_shares_[i] = sy;
-  }
+  });
   sum_k_x_.fill(0.0);
   vp_x_.fill(0.0);
   sum_k_y_.fill(0.0);
@@ -180,8 +183,10 @@ void Coupling::coupled_face_sources(const Particles& p, const GasSolver& gas) {
 void Coupling::update_particle_forces(Particles& p, const GasSolver& gas, long step) {
   const std::size_t n = p.size();
   for (auto* v : {&ug_, &vg_, &dpdx_, &dpdy_}) v->resize(n);
-  interpolate_gas(grid_, gas.u(), gas.v(), gas.p(), p.x.data(), p.y.data(), n,
-                  {ug_.data(), vg_.data(), dpdx_.data(), dpdy_.data()});
+  parallel_for(static_cast<long>(n), [&](long b, long e) {
+    interpolate_gas(grid_, gas.u(), gas.v(), gas.p(), p.x.data() + b, p.y.data() + b, e - b,
+                    {ug_.data() + b, vg_.data() + b, dpdx_.data() + b, dpdy_.data() + b});
+  });
   if (params_.scheme == CouplingScheme::Decoupled)
     decoupled_drag(p, step);
   else
@@ -210,12 +215,14 @@ void Coupling::decoupled_drag(Particles& p, long step) {
     local_seconds_ = 0.0;
   }
   const PaperDrag drag(params_.diameter, params_.gas_viscosity, params_.gas_density);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double sx = ug_[i] - p.vx[i], sy = vg_[i] - p.vy[i];
-    const double k = drag(p.local_porosity[i], std::sqrt(sx * sx + sy * sy));
-    p.drag_x[i] = k * sx;
-    p.drag_y[i] = k * sy;
-  }
+  parallel_for(static_cast<long>(n), [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      const double sx = ug_[i] - p.vx[i], sy = vg_[i] - p.vy[i];
+      const double k = drag(p.local_porosity[i], std::sqrt(sx * sx + sy * sy));
+      p.drag_x[i] = k * sx;
+      p.drag_y[i] = k * sy;
+    }
+  });
 }
 
 // The classic scheme: F_i = K_i (u_i - v_i), u_i from the face volumes

@@ -74,6 +74,8 @@ DiscShares disc_shares(double r, double cx, double cy, const BinAxis& ax, const 
   else
     both = cut_x ? left : below;
   s.w = {both, below - both, left - both, 1.0 - left - below + both};
+  // a share of a cell the disc only touches can come out as -1e-17
+  for (double& w : s.w) w = std::max(w, 0.0);
   return s;
 }
 

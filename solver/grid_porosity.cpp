@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "parallel_for.hpp"
 #include "porosity_2d3d.hpp"
 
 namespace bubblebed {
@@ -26,8 +27,9 @@ void GridPorosity::compute(const Particles& p) {
   const long n = static_cast<long>(p.size());
   shares_.resize(p.size());
   // the shares of each disc (independent per particle)
-#pragma omp parallel for schedule(static) if (n > 2000)
-  for (long i = 0; i < n; ++i) shares_[i] = disc_shares(radius_, p.x[i], p.y[i], ax_, ay_);
+  parallel_for(n, [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) shares_[i] = disc_shares(radius_, p.x[i], p.y[i], ax_, ay_);
+  });
   // deposit area and area-weighted velocity, in particle order
   const double disc = M_PI * radius_ * radius_;
   solid_.fill(0.0);
@@ -48,9 +50,10 @@ void GridPorosity::compute(const Particles& p) {
   const double cell = grid_.cell_volume();
   for (std::size_t k = 0; k < solid_.size(); ++k) {
     const double a = solid_[k];
-    eps_2d_[k] = 1.0 - a / cell;
+    // in [0, 1] also when round-off leaves a cell with -1e-22 m^2 of disc
+    eps_2d_[k] = std::clamp(1.0 - a / cell, 0.0, 1.0);
     // eq (11), floored at eps_min
-    eps_[k] = std::max(porosity_3d_from_2d(std::max(eps_2d_[k], 0.0)), porosity_min_);
+    eps_[k] = std::max(porosity_3d_from_2d(eps_2d_[k]), porosity_min_);
     if (a > 0.0) {
       up_[k] /= a;
       vp_[k] /= a;

@@ -105,18 +105,6 @@ void Simulation::fail(const std::string& what) const {
 // an overlap above 10% of d_p, a gas CFL number above 1, SIMPLER not
 // converging.
 void Simulation::check_guards() const {
-  const Particles& p = particles_;
-  const double w = case_.domain_width, h = case_.domain_height;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!std::isfinite(p.vx[i] + p.vy[i] + p.omega[i] + p.fx_ext[i] + p.fy_ext[i]))
-      fail("non-finite velocity or gas force of particle " + std::to_string(p.id[i]));
-    if (!(p.x[i] >= 0.0 && p.x[i] <= w && p.y[i] >= 0.0 && p.y[i] <= h)) {
-      std::ostringstream m;
-      m << "particle " << p.id[i] << " outside the domain at (" << p.x[i] << ", " << p.y[i]
-        << ") m";
-      fail(m.str());
-    }
-  }
   if (!gas_report_.converged) {
     std::ostringstream m;
     m << "SIMPLER did not converge in " << gas_report_.outer_iterations
@@ -127,8 +115,18 @@ void Simulation::check_guards() const {
   double cfl = 0.0;
   const XFaceField& u = gas_.u();
   const YFaceField& v = gas_.v();
-  for (std::size_t k = 0; k < u.size(); ++k) cfl = std::max(cfl, std::abs(u[k]) / grid_.dx);
-  for (std::size_t k = 0; k < v.size(); ++k) cfl = std::max(cfl, std::abs(v[k]) / grid_.dy);
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    if (!std::isfinite(u[k]))
+      fail("non-finite gas velocity u at x-face (" + std::to_string(k % u.ni()) + ", " +
+           std::to_string(k / u.ni()) + ")");
+    cfl = std::max(cfl, std::abs(u[k]) / grid_.dx);
+  }
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!std::isfinite(v[k]))
+      fail("non-finite gas velocity v at y-face (" + std::to_string(k % v.ni()) + ", " +
+           std::to_string(k / v.ni()) + ")");
+    cfl = std::max(cfl, std::abs(v[k]) / grid_.dy);
+  }
   for (std::size_t k = 0; k < gas_.p().size(); ++k)
     if (!std::isfinite(gas_.p()[k])) fail("non-finite gas pressure");
   cfl *= case_.cfd_dt;
@@ -136,6 +134,24 @@ void Simulation::check_guards() const {
     std::ostringstream m;
     m << "gas CFL number " << cfl << " above 1";
     fail(m.str());
+  }
+  const Particles& p = particles_;
+  const double w = case_.domain_width, h = case_.domain_height;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!std::isfinite(p.vx[i] + p.vy[i] + p.omega[i] + p.fx_ext[i] + p.fy_ext[i])) {
+      std::ostringstream m;
+      m << "non-finite velocity or gas force of particle " << p.id[i] << " (at (" << p.x[i]
+        << ", " << p.y[i] << ") m, v = (" << p.vx[i] << ", " << p.vy[i] << ") m/s, gas force ("
+        << p.fx_ext[i] << ", " << p.fy_ext[i] << ") N, local porosity " << p.local_porosity[i]
+        << ")";
+      fail(m.str());
+    }
+    if (!(p.x[i] >= 0.0 && p.x[i] <= w && p.y[i] >= 0.0 && p.y[i] <= h)) {
+      std::ostringstream m;
+      m << "particle " << p.id[i] << " outside the domain at (" << p.x[i] << ", " << p.y[i]
+        << ") m";
+      fail(m.str());
+    }
   }
   const double overlap = dem_.max_overlap(p) / case_.particle_diameter;
   if (!(overlap <= kMaxOverlapFraction)) {

@@ -10,3 +10,4 @@ gtest_discover_tests(bubblebed_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)
+add_subdirectory(render)

@@ -1,6 +1,6 @@
-// A settled bed for the coupling tests: the paper's particles in a bed of
-// half the paper's width (0.045 m, 2040 particles, the same bed height),
-// packed once and cached in the test's working directory (the pack file's
+// Settled beds for the coupling tests: the paper's particles in a bed of
+// half the paper's width (0.045 m, 2040 particles, the same bed height), or
+// the paper's bed, each packed once and cached in the test's working directory (the pack file's
 // fingerprint refuses a stale cache).
 #pragma once
 
@@ -18,6 +18,13 @@ inline Case half_bed_case() {
   c.particle_count = 2040;
   c.grid_nx = 10;
   c.pack_file = "half_bed.bbck";
+  return c;
+}
+
+// The paper's bed itself (MODEL.md section 1).
+inline Case full_bed_case() {
+  Case c;
+  c.pack_file = "full_bed.bbck";
   return c;
 }
 

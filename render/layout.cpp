@@ -1,0 +1,54 @@
+// render/layout.cpp: panel geometry, fixed margins in pixels.
+//
+// All panels of a scene share one scale, the largest at which every panel
+// (bed, gap, colour bar) fits the image; the panels sit side by side as a
+// centred group, and each renderer's strip reaches halfway to its
+// neighbours (the outer ones to the image edges).
+#include "layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace bubblebed::render {
+
+namespace {
+constexpr double kTop = 52.0;        // room for the time label [px]
+constexpr double kBottom = 20.0;
+constexpr double kSide = 24.0;       // image edge and between panels
+constexpr double kGap = 18.0;        // between the bed and its colour bar
+constexpr double kBarWidth = 130.0;  // colour bar with its tick labels
+}  // namespace
+
+PanelLayout panel_layout(int image_width, int image_height, int index, int count,
+                         double bed_width, double view_height) {
+  PanelLayout p;
+  const double fit_height = (image_height - kTop - kBottom) / view_height;
+  const double fit_width =
+      ((image_width - (count + 1) * kSide) / count - kGap - kBarWidth) / bed_width;
+  p.pixels_per_metre = std::max(1.0, std::min(fit_height, fit_width));
+  p.bed_width_px = bed_width * p.pixels_per_metre;
+  p.bed_height_px = view_height * p.pixels_per_metre;
+
+  const double content = p.bed_width_px + kGap + kBarWidth;
+  const double group = count * content + (count - 1) * kSide;
+  const double left = 0.5 * (image_width - group);
+  const double start = left + index * (content + kSide);
+  p.bed_x = std::round(start);
+  p.bed_y = std::round(kBottom + 0.5 * (image_height - kTop - kBottom - p.bed_height_px));
+  p.x0 = index == 0 ? 0 : static_cast<int>(std::round(start - 0.5 * kSide));
+  const int x1 = index == count - 1 ? image_width
+                                    : static_cast<int>(std::round(start + content + 0.5 * kSide));
+  p.width = x1 - p.x0;
+  p.height = image_height;
+
+  p.bar_x = p.bed_x + p.bed_width_px + kGap;
+  p.bar_width = kBarWidth;
+  p.bar_height = std::min(p.bed_height_px, 0.6 * image_height);
+  p.bar_y = p.bed_y + 0.5 * (p.bed_height_px - p.bar_height);
+  // One label for the scene, centred over the group of panels.
+  p.label_x = 0.5 * image_width;
+  p.label_y = p.bed_y + p.bed_height_px + 0.5 * kTop;
+  return p;
+}
+
+}  // namespace bubblebed::render

@@ -1,0 +1,46 @@
+// render/particle_panel.hpp: particles as discs of their true diameter.
+//
+// One vtkPointGaussianMapper draws every particle as a splat whose
+// fragment shader keeps the unit disc (radius = d/2 in world units), so a
+// frame is one draw call of n small triangles; colours come from a fixed
+// viridis table of the speed |v| [m/s] or the local porosity [-].
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include "frames.hpp"
+#include "layout.hpp"
+
+class vtkFloatArray;
+class vtkPointGaussianMapper;
+class vtkPoints;
+class vtkPolyData;
+class vtkRenderer;
+
+namespace bubblebed::render {
+
+enum class ParticleColour { speed, local_porosity };
+
+struct ParticleStyle {
+  ParticleColour colour_by = ParticleColour::speed;
+  double speed_min = 0.0, speed_max = 1.0;        // colour range [m/s]
+  double porosity_min = 0.4, porosity_max = 1.0;  // colour range [-]
+};
+
+class ParticlePanel {
+ public:
+  ParticlePanel(vtkRenderer* renderer, const PanelLayout& layout, const ParticleStyle& style);
+  // Copies positions and the colour quantity of `frame`.
+  void update(const ParticleFrame& frame);
+
+ private:
+  ParticleStyle style_;
+  double pixels_per_metre_;
+  double view_height_;  // [m]
+  vtkSmartPointer<vtkPoints> points_;
+  vtkSmartPointer<vtkFloatArray> values_;
+  vtkSmartPointer<vtkPolyData> data_;
+  vtkPointGaussianMapper* mapper_ = nullptr;
+};
+
+}  // namespace bubblebed::render

@@ -1,0 +1,155 @@
+// render/plots.cpp: a vtkChartXY in a vtkContextActor of an offscreen window.
+#include "plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include <vtkAxis.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkStringArray.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include "offscreen_window.hpp"
+#include "png_file.hpp"
+#include "text_style.hpp"
+
+namespace bubblebed::render {
+
+namespace {
+
+// Okabe and Ito (2008), "Color Universal Design": blue, vermillion, bluish
+// green, orange, reddish purple, sky blue, black.
+constexpr unsigned char kPalette[][3] = {{0, 114, 178},  {213, 94, 0},   {0, 158, 115},
+                                         {230, 159, 0},  {204, 121, 167}, {86, 180, 233},
+                                         {0, 0, 0}};
+constexpr int kPaletteSize = sizeof kPalette / sizeof kPalette[0];
+
+// y as plotted: log10(y) on a logarithmic axis.
+vtkSmartPointer<vtkTable> table_of(const Series& s, bool log_y) {
+  vtkNew<vtkDoubleArray> x, y;
+  x->SetName("x");
+  y->SetName(s.name.c_str());
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    x->InsertNextValue(s.x[i]);
+    y->InsertNextValue(log_y ? std::log10(s.y[i]) : s.y[i]);
+  }
+  auto table = vtkSmartPointer<vtkTable>::New();
+  table->AddColumn(x);
+  table->AddColumn(y);
+  return table;
+}
+
+void add_series(vtkChartXY* chart, const Series& s, int index, bool log_y) {
+  const bool markers = s.style == LineStyle::markers;
+  vtkPlot* plot = chart->AddPlot(markers ? vtkChart::POINTS : vtkChart::LINE);
+  plot->SetInputData(table_of(s, log_y), 0, 1);
+  const unsigned char* c = kPalette[index % kPaletteSize];
+  plot->SetColor(c[0], c[1], c[2], 255);
+  plot->SetWidth(markers ? 1.0f : 2.5f);
+  if (markers) {
+    auto* points = vtkPlotPoints::SafeDownCast(plot);
+    points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+    points->SetMarkerSize(7.0f);
+  }
+  if (s.style == LineStyle::dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+  if (s.style == LineStyle::dotted) plot->GetPen()->SetLineType(vtkPen::DOT_LINE);
+}
+
+void style_axis(vtkAxis* axis, const std::string& title) {
+  axis->SetTitle(title);
+  style_text(axis->GetTitleProperties(), 20);
+  style_text(axis->GetLabelProperties(), 16);
+  axis->GetTitleProperties()->BoldOff();
+  axis->GetGridPen()->SetColor(220, 220, 220, 255);
+}
+
+// A logarithmic axis drawn by hand (vtkAxis::SetLogScale misplaces the
+// lines in VTK 9.1): the data are log10(y), the ticks sit at 1, 2, 5 times
+// the powers of ten in the range and are labelled with the values.
+void log_ticks(vtkAxis* axis, const std::vector<Series>& series) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Series& s : series)
+    for (double y : s.y) {
+      lo = std::min(lo, std::log10(y));
+      hi = std::max(hi, std::log10(y));
+    }
+  vtkNew<vtkDoubleArray> positions;
+  vtkNew<vtkStringArray> labels;
+  for (int decade = static_cast<int>(std::floor(lo)); decade <= std::ceil(hi); ++decade)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double p = decade + std::log10(m);
+      if (p < lo - 1e-9 || p > hi + 1e-9) continue;
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", m * std::pow(10.0, decade));
+      positions->InsertNextValue(p);
+      labels->InsertNextValue(text);
+    }
+  axis->SetCustomTickPositions(positions, labels);
+  axis->SetBehavior(vtkAxis::FIXED);
+  axis->SetRange(lo, hi);
+}
+
+void check(const std::vector<Series>& series, bool log_y) {
+  if (series.empty()) throw std::invalid_argument("plot: no series");
+  for (const Series& s : series) {
+    if (s.x.size() != s.y.size() || s.x.empty())
+      throw std::invalid_argument("plot: series '" + s.name + "' has " +
+                                  std::to_string(s.x.size()) + " x and " +
+                                  std::to_string(s.y.size()) + " y values");
+    if (log_y && *std::min_element(s.y.begin(), s.y.end()) <= 0.0)
+      throw std::invalid_argument("plot: series '" + s.name + "' has y <= 0 on a log axis");
+  }
+}
+
+}  // namespace
+
+void plot_lines(const std::string& path, const std::string& title, const std::string& x_label,
+                const std::string& y_label, const std::vector<Series>& series, int width,
+                int height, bool log_y) {
+  check(series, log_y);
+  OffscreenWindow window(width, height);
+  vtkNew<vtkChartXY> chart;
+  chart->SetTitle(title);
+  style_text(chart->GetTitleProperties(), 24);
+  style_axis(chart->GetAxis(vtkAxis::BOTTOM), x_label);
+  style_axis(chart->GetAxis(vtkAxis::LEFT), y_label);
+  if (log_y) log_ticks(chart->GetAxis(vtkAxis::LEFT), series);
+  for (std::size_t i = 0; i < series.size(); ++i)
+    add_series(chart, series[i], static_cast<int>(i), log_y);
+  chart->SetShowLegend(true);
+  style_text(chart->GetLegend()->GetLabelProperties(), 18);
+  chart->GetLegend()->SetInline(true);
+
+  vtkNew<vtkContextActor> actor;
+  actor->GetScene()->AddItem(chart);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  renderer->AddActor(actor);
+  window.window()->AddRenderer(renderer);
+  window.render();
+  std::vector<std::uint8_t> rgb;
+  window.read_rgb(rgb);
+  write_png(path, rgb, width, height, 6);
+}
+
+void plot_spectrum(const std::string& path, const std::string& title,
+                   const std::string& power_label, const std::vector<Series>& series, int width,
+                   int height) {
+  plot_lines(path, title, "frequency [Hz]", power_label, series, width, height, true);
+}
+
+}  // namespace bubblebed::render
