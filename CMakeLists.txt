@@ -19,6 +19,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options(-fno-math-errno -fno-trapping-math)
 
 find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 

@@ -19,6 +19,7 @@ add_library(bubblebed_cli STATIC
   cli.cpp
   pack_command.cpp
   run_command.cpp
+  run_snapshot.cpp
 )
 target_include_directories(bubblebed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                                          PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -5,12 +5,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "case_fields.hpp"
 #include "checkpoint.hpp"
 #include "diagnostics.hpp"
 #include "pack_command.hpp"
 #include "progress.hpp"
+#include "run_snapshot.hpp"
 #include "simulation.hpp"
 
 namespace bubblebed {
@@ -61,8 +63,42 @@ Particles initial_particles(const Case& c, bool restart, const std::string& chec
   return p;
 }
 
-void write_summary(const Case& c, const Simulation& s, double wall, const StepTimes& total,
-                   long steps, std::ostream& out) {
+void print_progress(const Simulation& sim, const Case& c, long first, long end,
+                    const Progress& progress, std::ostream& err) {
+  const double rate = (sim.steps() - first) / progress.elapsed();
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "run: t = %.3f / %.3f s  %.0f steps/s  %.1f s wall per simulated s  ETA %.0f s",
+                sim.time(), c.end_time, rate, 1.0 / (rate * c.cfd_dt), (end - sim.steps()) / rate);
+  err << line << std::endl;
+}
+
+// What the output thread did, and what the solver waited for it.
+void report_output(const render::OutputStats& s, double wall, std::ostream& out) {
+  char line[400];
+  if (s.series_written > 0) {
+    std::snprintf(line, sizeof line, "output: %ld series instants (particles.pvd, fields.pvd), %.1f ms each\n",
+                  s.series_written, s.series_ms / s.series_written);
+    out << line;
+  }
+  if (s.frames_written > 0) {
+    const double n = static_cast<double>(s.frames_written);
+    std::snprintf(line, sizeof line,
+                  "output: %ld frames, %.1f ms each (render %.1f, read-back %.1f, PNG %.1f) on the "
+                  "output thread\n",
+                  s.frames_written, s.frame_ms.total_ms() / n, s.frame_ms.render_ms / n,
+                  s.frame_ms.readback_ms / n, s.frame_ms.encode_ms / n);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "output: the solver waited %.2f s for the output thread (%.1f%% of %.1f s)\n",
+                1e-3 * s.solver_wait_ms, 0.1 * s.solver_wait_ms / wall, wall);
+  out << line;
+  for (const auto& m : s.movies) out << "output: wrote " << m << "\n";
+  for (const auto& n : s.notes) out << "output: " << n << "\n";
+}
+
+void write_summary(const Case& c, double wall, const StepTimes& total, long steps,
+                   std::ostream& out) {
   const double sim = steps * c.cfd_dt;
   char line[512];
   std::snprintf(line, sizeof line,
@@ -74,7 +110,6 @@ void write_summary(const Case& c, const Simulation& s, double wall, const StepTi
   out << line;
   std::ofstream f(fs::path(c.run_dir) / "summary.txt", std::ios::app);
   f << line;
-  (void)s;
 }
 
 }  // namespace
@@ -93,6 +128,8 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
         << "continue it with --restart, replace it with --overwrite, or set --run_dir\n";
     return 2;
   }
+  if (start == RunStart::Overwrite)
+    for (const char* old : {"particles", "fields", "frames"}) fs::remove_all(dir / old);
   fs::create_directories(dir);
   { std::ofstream(dir / "case.toml") << to_toml(c); }
   log_derived(c, out);
@@ -105,6 +142,19 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   }
   DiagnosticsFile diag(diagnostics, restart, sim.time());
   if (!restart) diag.write(measure(sim, {}));
+  const OutputPlan plan = output_plan(c);
+  std::unique_ptr<render::RunOutput> output;
+  if (plan.series_every > 0 || plan.frame_every > 0)
+    output = std::make_unique<render::RunOutput>(c.run_dir, output_options(c), c.domain_width,
+                                                 c.domain_height, restart, sim.time());
+  // the output instants: series and frames, handed to the output thread
+  const auto observe = [&] {
+    const long k = sim.steps();
+    const bool series = plan.series_at(k), frame = plan.frame_at(k);
+    if (output && (series || frame))
+      output->submit(take_snapshot(sim, c, series, frame, frame ? k / plan.frame_every : 0));
+  };
+  if (!restart) observe();
 
   const long end = std::lround(c.end_time / c.cfd_dt);
   const long sample = steps_of(c.diagnostics_interval, c.cfd_dt);
@@ -112,16 +162,13 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   g_interrupted = 0;
   auto* old_int = std::signal(SIGINT, on_signal);
   auto* old_term = std::signal(SIGTERM, on_signal);
-  const auto restore_signals = [&] {
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-  };
   Progress progress(err);
   StepTimes since_sample, total;
   const long first = sim.steps();
   long in_sample = 0;
+  int code = 0;
   try {
-    while (sim.steps() < end) {
+    while (sim.steps() < end && !g_interrupted) {
       sim.step();
       add(since_sample, sim.step_times());
       ++in_sample;
@@ -131,34 +178,29 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
         since_sample = {};
         in_sample = 0;
       }
+      observe();
       if (sim.steps() % every_checkpoint == 0 || sim.steps() == end) sim.save(checkpoint);
-      if (progress.due()) {
-        const double rate = (sim.steps() - first) / progress.elapsed();
-        char line[200];
-        std::snprintf(line, sizeof line,
-                      "run: t = %.3f / %.3f s  %.0f steps/s  %.1f s wall per simulated s  ETA %.0f s",
-                      sim.time(), c.end_time, rate, 1.0 / (rate * c.cfd_dt),
-                      (end - sim.steps()) / rate);
-        progress.print(line);
-      }
-      if (g_interrupted) {
-        sim.save(checkpoint);
-        restore_signals();
-        err << "run: interrupted at t = " << sim.time() << " s; state saved to " << checkpoint
-            << " (continue with --restart)\n";
-        return 130;
-      }
+      if (progress.due()) print_progress(sim, c, first, end, progress, err);
+    }
+    if (g_interrupted) {
+      sim.save(checkpoint);
+      err << "run: interrupted at t = " << sim.time() << " s; state saved to " << checkpoint
+          << " (continue with --restart)\n";
+      code = 130;
     }
   } catch (const StabilityError& e) {
-    restore_signals();
     err << "error: run stopped: " << e.what() << "; the last checkpoint " << checkpoint
         << (fs::exists(checkpoint) ? " is kept" : " was not written yet") << "\n";
-    return 3;
+    code = 3;
   }
-  restore_signals();
+  std::signal(SIGINT, old_int);
+  std::signal(SIGTERM, old_term);
+  const double wall = progress.elapsed();
+  if (output) report_output(output->finish(), wall, out);
+  if (code != 0) return code;
   add(total, since_sample);
   if (sim.steps() > first)
-    write_summary(c, sim, progress.elapsed(), total, sim.steps() - first, out);
+    write_summary(c, wall, total, sim.steps() - first, out);
   else
     out << "run: already at t = " << sim.time() << " s >= end_time = " << c.end_time << " s\n";
   out << "run: wrote " << diagnostics << ", " << checkpoint << "\n";

@@ -16,6 +16,7 @@ add_library(bubblebed_render STATIC
   plots.cpp
   png_file.cpp
   porosity_panel.cpp
+  run_output.cpp
   scenes.cpp
   series_reader.cpp
   series_writer.cpp
@@ -32,7 +33,7 @@ target_link_libraries(bubblebed_render PUBLIC
   VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::IOXML VTK::IOXMLParser
   VTK::RenderingAnnotation VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
-  PNG::PNG)
+  PNG::PNG Threads::Threads)
 # The object factories (OpenGL renderer, FreeType text, 2D context device).
 vtk_module_autoinit(TARGETS bubblebed_render MODULES
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)

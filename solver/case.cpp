@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "case_fields.hpp"
 #include "derived.hpp"
 
 namespace bubblebed {
@@ -91,6 +92,48 @@ void check_grid(const Case& c) {
   }
 }
 
+void check_list(const char* option, const std::string& value,
+                std::initializer_list<const char*> allowed, bool allow_empty) {
+  const auto words = split_list(value);
+  std::string names;
+  for (const char* a : allowed) names += std::string(names.empty() ? "" : ", ") + a;
+  if (words.empty() && !allow_empty)
+    throw CaseError(std::string(option) + " is empty: must list some of " + names);
+  for (const auto& w : words) {
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || w == a;
+    if (!ok)
+      throw CaseError(std::string(option) + " = \"" + value + "\": \"" + w +
+                      "\" is not one of " + names);
+  }
+}
+
+void check_output(const Case& c) {
+  require_non_negative("output_interval", c.output_interval, "s");
+  require_non_negative("frame_interval", c.frame_interval, "s");
+  if (c.output_interval > 0.0 && c.output_interval < c.cfd_dt)
+    out_of_range("output_interval", c.output_interval, "0 or >= cfd_dt", "s");
+  if (c.frame_interval > 0.0 && c.frame_interval < c.cfd_dt)
+    out_of_range("frame_interval", c.frame_interval, "0 or >= cfd_dt", "s");
+  check_list("output_fields", c.output_fields,
+             {"all", "velocity", "angular_velocity", "local_porosity", "drag", "contacts",
+              "porosity", "solids_fraction", "gas_velocity", "pressure", "beta",
+              "particle_velocity", "bubble"},
+             false);
+  check_list("frame_scenes", c.frame_scenes, {"particles", "porosity", "combined"}, false);
+  if (c.frame_colour != "speed" && c.frame_colour != "local_porosity")
+    throw CaseError("frame_colour = \"" + c.frame_colour +
+                    "\" is not a colouring: must be speed or local_porosity");
+  if (c.frame_width < 64 || c.frame_width > 4096)
+    out_of_range("frame_width", c.frame_width, "in [64, 4096]", "px");
+  if (c.frame_height < 64 || c.frame_height > 4096)
+    out_of_range("frame_height", c.frame_height, "in [64, 4096]", "px");
+  if (!(c.frame_view_height >= 0.0 && c.frame_view_height <= c.domain_height))
+    out_of_range("frame_view_height", c.frame_view_height, "in [0, domain_height]", "m");
+  require_positive("frame_speed_max", c.frame_speed_max, "m/s");
+  if (c.movie_fps < 0 || c.movie_fps > 120) out_of_range("movie_fps", c.movie_fps, "in [0, 120]", "-");
+}
+
 }  // namespace
 
 void Case::validate() const {
@@ -136,6 +179,7 @@ void Case::validate() const {
   require_positive("checkpoint_interval", checkpoint_interval, "s");
   require_in_open("probe_height", probe_height, 0.0, domain_height, "m");
   require_in_open("bubble_porosity", bubble_porosity, 0.0, 1.0, "-");
+  check_output(*this);
   require_in_open("pack_fill_fraction", pack_fill_fraction, 0.0, kMaxInsertionAreaFraction, "-");
   require_positive("pack_ke_threshold", pack_ke_threshold, "J");
   require_non_negative("pack_max_speed", pack_max_speed, "m/s");

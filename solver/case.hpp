@@ -68,6 +68,18 @@ struct Case {
   double probe_height = 0.045;         // m, the measuring line above the distributor
   double bubble_porosity = 0.8;        // -, eps_g above which a cell is bubble
 
+  // Output (render/): ParaView series, frames, animations.
+  double output_interval = 0.02;       // s between .vtu/.vti files, 0 = none
+  std::string output_fields = "all";   // comma-separated names (case_fields.hpp), or "all"
+  double frame_interval = 0.02;        // s between PNG frames, 0 = none
+  std::string frame_scenes = "combined";  // comma-separated: particles, porosity, combined
+  std::string frame_colour = "speed";  // particles coloured by "speed" or "local_porosity"
+  int frame_width = 1280;              // px
+  int frame_height = 720;              // px
+  double frame_view_height = 0.25;     // m of bed shown from the distributor up, 0 = all
+  double frame_speed_max = 1.0;        // m/s, top of the speed colour bar
+  int movie_fps = 25;                  // frames per second of the animation, 0 = none
+
   // Packing stage.
   std::uint64_t pack_seed = 1;          // -, random insertion seed
   double pack_fill_fraction = 0.45;     // -, area fraction of the insertion region

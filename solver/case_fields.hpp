@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "case.hpp"
 
@@ -56,6 +57,22 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("probe_height", c.probe_height,
     "height of the measuring line (solids fraction, pressure) [m], in (0, H)");
   f("bubble_porosity", c.bubble_porosity, "eps_g above which a cell counts as bubble [-]");
+  f("output_interval", c.output_interval,
+    "simulated time between ParaView files (particles.pvd, fields.pvd) [s], 0 = none");
+  f("output_fields", c.output_fields,
+    "fields written: all, or a comma-separated list of velocity, angular_velocity, "
+    "local_porosity, drag, contacts (particles), porosity, solids_fraction, gas_velocity, "
+    "pressure, beta, particle_velocity, bubble (grid)");
+  f("frame_interval", c.frame_interval, "simulated time between PNG frames [s], 0 = none");
+  f("frame_scenes", c.frame_scenes,
+    "frames drawn: comma-separated list of particles, porosity, combined");
+  f("frame_colour", c.frame_colour, "particle colour: speed or local_porosity");
+  f("frame_width", c.frame_width, "frame width [px], 64-4096");
+  f("frame_height", c.frame_height, "frame height [px], 64-4096");
+  f("frame_view_height", c.frame_view_height,
+    "height of bed shown from the distributor up [m], 0 = the whole bed");
+  f("frame_speed_max", c.frame_speed_max, "top of the speed colour scale [m/s], > 0");
+  f("movie_fps", c.movie_fps, "frames per second of the animation [-], 0 = none");
   f("pack_seed", c.pack_seed, "random seed of the particle insertion [-]");
   f("pack_fill_fraction", c.pack_fill_fraction,
     "area fraction of the insertion region [-], in (0, 0.5)");
@@ -68,6 +85,17 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("pack_file", c.pack_file, "packed-state checkpoint file [path]");
   f("threads", c.threads, "OpenMP threads [-], 0 = all cores");
 }
+
+// The names output_fields accepts ("all" = every one), particles then grid.
+inline const char* const kParticleOutputFields[] = {"velocity", "angular_velocity",
+                                                    "local_porosity", "drag", "contacts"};
+inline const char* const kGridOutputFields[] = {"porosity",         "solids_fraction", "gas_velocity",
+                                                "pressure",         "beta",            "particle_velocity",
+                                                "bubble"};
+// True if output_fields selects `name`.
+bool output_field_selected(const Case& c, const std::string& name);
+// The comma-separated words of a list option.
+std::vector<std::string> split_list(const std::string& list);
 
 // Every field as `key = value`, doubles to full precision (round-trips).
 std::string to_toml(const Case& c);

@@ -130,6 +130,15 @@ GasSolver::GasSolver(const Grid& grid, const GasParameters& params)
   set_hydrostatic_pressure();
 }
 
+void GasSolver::set_inlet_velocity(double superficial_velocity) {
+  BoundaryCondition& bottom = params_.boundaries.bottom;
+  check(bottom.type == BoundaryType::VelocityInlet, "set_inlet_velocity: the bottom is a wall");
+  check(std::isfinite(superficial_velocity), "set_inlet_velocity: not a number");
+  bottom.velocity = superficial_velocity;
+  if (!(params_.reference_velocity > 0.0) && superficial_velocity != 0.0)
+    reference_mass_flow_ = params_.density * std::fabs(superficial_velocity) * grid_.width;
+}
+
 void GasSolver::set_velocity(const XFaceField& u, const YFaceField& v) {
   check(u.matches(grid_) && v.matches(grid_), "set_velocity: fields of another grid");
   u_ = u;

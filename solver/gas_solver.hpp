@@ -115,6 +115,10 @@ class GasSolver {
   // Initial state. The velocity history of BDF2 restarts from here.
   void set_velocity(const XFaceField& u, const YFaceField& v);
   void set_pressure(const CellField& p);
+  // A new superficial inlet velocity from the next step on (a fluidization
+  // curve steps it up); the residual normalisation follows it unless
+  // reference_velocity is set. Throws if the bottom is not an inlet.
+  void set_inlet_velocity(double superficial_velocity);
   // p = rho g (H - y) at the cell centres: 0 at the top.
   void set_hydrostatic_pressure();
 

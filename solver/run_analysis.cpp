@@ -252,8 +252,20 @@ SignalAnalysis analyze_signal(const Series& s, double start_s, double end_s, dou
   return a;
 }
 
-RunAnalysis analyze_run(const RunSeries& run, const ExperimentSeries& experiment) {
+RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment) {
   RunAnalysis a;
+  RunSeries run = raw;
+  for (Series* s : {&run.solids_fraction, &run.pressure, &run.bed_height_p99, &run.bed_height_top,
+                    &run.bed_height_profile})
+    if (!s->t_s.empty()) *s = moving_average(*s, kRunSmoothing);
+  std::ostringstream line;
+  line << "run signals low-passed by a centred " << 1e3 * kRunSmoothing
+       << " ms moving average before analysis";
+  const Series raw_pressure = clip_to_window(raw.pressure, 3.0, 6.0);
+  if (raw_pressure.t_s.size() >= 2)
+    line << "; the raw pressure at 45 mm spans " << window_stats(raw_pressure).range
+         << " Pa in 3-6 s";
+  a.smoothing = line.str();
   SignalComparison solids = solids_fraction_signal();
   solids.run = analyze_signal(run.solids_fraction, solids.start_s, solids.end_s, run.step_s, false);
   solids.experiment = analyze_signal(experiment.solids_fraction, solids.start_s, solids.end_s,
@@ -298,7 +310,9 @@ void write_markdown(const RunAnalysis& a, std::ostream& out) {
          "window mean with a hysteresis band of +-"
       << fixed(100.0 * kHysteresisFraction, 0)
       << "% of the range; the mean period from successive crossings in the same direction, "
-         "window length / mean period (partial cycles count as fractions).\n";
+         "window length / mean period (partial cycles count as fractions).";
+  if (!a.smoothing.empty()) out << " The " << a.smoothing << ".";
+  out << "\n";
   if (!a.other_bed_heights.empty()) {
     out << "\nOther bed-height measures of this run:\n\n"
         << "| measure | data in window [s] | min | max | range | mean | dominant frequency [Hz] "

@@ -71,6 +71,12 @@ struct SignalAnalysis {
 // Complete if the data reach each end of the window to within 1% of its
 // length; missing if they do not overlap it.
 inline constexpr double kHysteresisFraction = 0.1;
+// The run's signals are low-passed by a centred moving average of this
+// width before they are analysed [choice]: the simulated pressure carries
+// fluctuations at 50-500 Hz (the incompressible gas answers each change of
+// the porosity at once) that a pressure transducer and the digitized
+// figures of the experiment (25-50 points per second) do not resolve.
+inline constexpr double kRunSmoothing = 0.02;  // s
 SignalAnalysis analyze_signal(const Series& s, double start_s, double end_s, double step_s,
                               bool subtract_mean);
 
@@ -95,6 +101,7 @@ struct RunAnalysis {
   std::vector<SignalComparison> signals;   // solids fraction, relative pressure, bed height (p99)
   std::vector<SignalComparison> other_bed_heights;   // top, profile (run only)
   std::vector<std::string> notes;          // incomplete or missing windows, ...
+  std::string smoothing;                   // how the run's signals were low-passed
 };
 
 RunAnalysis analyze_run(const RunSeries& run, const ExperimentSeries& experiment);

@@ -62,6 +62,12 @@ class Simulation {
   const GasStepReport& gas_report() const { return gas_report_; }
   const StepTimes& step_times() const { return times_; }
 
+  // Change the superficial inlet velocity from the next step on [m/s].
+  void set_inlet_velocity(double velocity) {
+    case_.inlet_velocity = velocity;
+    gas_.set_inlet_velocity(velocity);
+  }
+
   // Checkpoint file of the whole state (atomic), and back. load() throws
   // std::runtime_error on a checkpoint of another case or grid.
   void save(const std::string& path) const;

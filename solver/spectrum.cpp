@@ -123,6 +123,21 @@ WindowStats window_stats(const Series& clipped) {
   return w;
 }
 
+Series moving_average(const Series& s, double window_s) {
+  Series out = s;
+  const std::size_t n = s.t_s.size();
+  std::size_t lo = 0, hi = 0;  // samples [lo, hi) within the window of sample k
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    // +-window/2, with a slack of 1e-9 window against round-off in the times
+    const double half = 0.5 * window_s * (1.0 + 1e-9);
+    while (hi < n && s.t_s[hi] <= s.t_s[k] + half) sum += s.value[hi++];
+    while (s.t_s[lo] < s.t_s[k] - half) sum -= s.value[lo++];
+    out.value[k] = sum / static_cast<double>(hi - lo);
+  }
+  return out;
+}
+
 UniformSeries resample_uniform(const Series& s, double step_s) {
   if (s.t_s.empty() || !(step_s > 0.0)) throw std::invalid_argument("resample: empty series or step");
   UniformSeries u;

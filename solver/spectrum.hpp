@@ -67,6 +67,11 @@ struct UniformSeries {
 // interpolation.
 UniformSeries resample_uniform(const Series& s, double step_s);
 
+// Centred moving average over `window_s` (the samples within +-window_s/2
+// of each sample; fewer at the ends): a low-pass that removes fluctuations
+// faster than about 1/window_s.
+Series moving_average(const Series& s, double window_s);
+
 struct PowerSpectrum {
   double bin_width_hz = 0.0;          // 1/(M dt)
   std::vector<double> frequency_hz;   // k / (M dt), k = 0 .. M/2

@@ -7,7 +7,8 @@
 // not asserted: its gas source is not the particles' drag, so its plateau
 // need not be the weight (the imbalance the classroom shows).
 // The U where the curve reaches 95% of the weight is printed next to the
-// Wen-Yu estimate of minimum fluidization, 0.51 m/s (issue 4).
+// Wen-Yu estimate of minimum fluidization, 0.51 m/s (issue 4). The inlet
+// velocity is stepped up in one run, as in an experiment.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -37,16 +38,23 @@ double bed_pressure_drop(const Simulation& s) {
   return p0 + 0.5 * (p0 - p1) - c.gas_density * c.gravity * c.domain_height;
 }
 
+// As in an experiment: one bed, the inlet velocity stepped up, each step
+// given time to settle before the pressure drop is averaged (starting a
+// bed from rest at 1.2 m/s throws it up as a slug whose landing trips the
+// 10% overlap guard).
 std::vector<CurvePoint> fluidization_curve(const char* scheme) {
   std::vector<CurvePoint> curve;
+  Case c = bed_test::full_bed_case();
+  c.coupling = scheme;
+  c.inlet_velocity = 0.2;
+  Simulation sim(c, bed_test::packed(c));
   for (double U : {0.2, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.2}) {
-    Case c = bed_test::full_bed_case();
-    c.coupling = scheme;
-    c.inlet_velocity = U;
-    Simulation sim(c, bed_test::packed(c));
+    sim.set_inlet_velocity(U);
     // a fixed bed is steady quickly; a bubbling bed is averaged over 0.4 s
-    // after a 0.25 s start-up
-    const double t_start = U < 0.55 ? 0.1 : 0.25, t_end = U < 0.55 ? 0.2 : 0.65;
+    // after 0.2 s to adjust
+    const bool fixed = U < 0.55;
+    const double t_start = sim.time() + (fixed ? 0.05 : 0.2);
+    const double t_end = t_start + (fixed ? 0.05 : 0.4);
     double sum = 0.0, sum2 = 0.0;
     long n = 0;
     while (sim.time() < t_end - 1e-12) {

@@ -175,11 +175,16 @@ TEST(RunAnalysis, SyntheticRunGivesTheKnownFigures) {
   // Frequencies within 1%; cycles f T within 0.05; range 2A; relative mean 0.
   EXPECT_NEAR(csv_value(csv, "solids_fraction_45mm", "dominant_frequency", "run"), 2.75, 0.0275);
   EXPECT_NEAR(csv_value(csv, "solids_fraction_45mm", "cycles", "run"), 5.5, 0.05);
-  EXPECT_NEAR(csv_value(csv, "solids_fraction_45mm", "range", "run"), 0.4, 1e-4);
+  // the run's signals pass the 20 ms moving average (21 samples at 1 ms):
+  // a sine of f keeps sin(21 pi f dt) / (21 sin(pi f dt)) of its amplitude
+  const auto box_gain = [](double f) {
+    return std::sin(21 * M_PI * f * 1e-3) / (21 * std::sin(M_PI * f * 1e-3));
+  };
+  EXPECT_NEAR(csv_value(csv, "solids_fraction_45mm", "range", "run"), 0.4 * box_gain(2.75), 1e-4);
   EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "dominant_frequency", "run"), 2.3, 0.023);
   EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "cycles", "run"), 6.9, 0.05);
   EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "mean", "run"), 0.0, 1e-9);
-  EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "range", "run"), 300.0, 0.1);
+  EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "range", "run"), 300.0 * box_gain(2.3), 0.1);
   EXPECT_NEAR(csv_value(csv, "bed_height_p99", "cycles", "run"), 5.0, 0.05);
   EXPECT_NEAR(csv_value(csv, "bed_height_top", "mean", "run") -
                   csv_value(csv, "bed_height_profile", "mean", "run"), 0.007, 1e-8);

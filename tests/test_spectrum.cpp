@@ -180,3 +180,25 @@ TEST(Spectrum, ClipToWindowInterpolatesTheEnds) {
   const Series partial = clip_to_window(s, 2.0, 6.0);
   EXPECT_DOUBLE_EQ(partial.t_s.back(), 3.0);
 }
+
+// A centred moving average of width T passes a sine of frequency f with the
+// gain sin(pi f T) / (pi f T) (the transfer function of a box filter).
+TEST(Spectrum, MovingAverageHasTheBoxFilterGain) {
+  const double T = 0.02, step = 1e-3;
+  for (double f : {2.0, 10.0, 30.0}) {
+    Series s;
+    for (int k = 0; k <= 4000; ++k) {
+      s.t_s.push_back(k * step);
+      s.value.push_back(std::sin(2 * M_PI * f * k * step));
+    }
+    const Series m = moving_average(s, T);
+    // 21 samples: the discrete box gain sin(21 pi f dt) / (21 sin(pi f dt))
+    const double gain = std::sin(21 * M_PI * f * step) / (21 * std::sin(M_PI * f * step));
+    double peak = 0.0;
+    for (std::size_t k = 1000; k < 3000; ++k) peak = std::max(peak, std::abs(m.value[k]));
+    EXPECT_NEAR(peak, std::abs(gain), 2e-3) << f << " Hz";
+    // and the continuous box of the sampled width 21 dt = T + dt
+    const double width = T + step;
+    EXPECT_NEAR(gain, std::sin(M_PI * f * width) / (M_PI * f * width), 0.005) << f << " Hz";
+  }
+}

@@ -1,0 +1,24 @@
+// The output instants of a run: which steps write series and frames, and
+// the snapshot of the solver state they carry, holding only the fields that
+// the case asks for (output_fields, and what the frames draw): a field not
+// asked for is neither computed nor copied.
+#pragma once
+
+#include "case.hpp"
+#include "run_output.hpp"
+#include "simulation.hpp"
+
+namespace bubblebed {
+
+struct OutputPlan {
+  long series_every = 0, frame_every = 0;  // CFD steps; 0 = never
+  bool series_at(long step) const { return series_every > 0 && step % series_every == 0; }
+  bool frame_at(long step) const { return frame_every > 0 && step % frame_every == 0; }
+};
+
+OutputPlan output_plan(const Case& c);
+render::OutputOptions output_options(const Case& c);
+render::Snapshot take_snapshot(const Simulation& s, const Case& c, bool series, bool frame,
+                               long frame_index);
+
+}  // namespace bubblebed

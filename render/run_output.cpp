@@ -1,0 +1,164 @@
+#include "run_output.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "movie.hpp"
+#include "series_writer.hpp"
+
+namespace bubblebed::render {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+void add(FrameTiming& a, const FrameTiming& b) {
+  a.render_ms += b.render_ms;
+  a.readback_ms += b.readback_ms;
+  a.encode_ms += b.encode_ms;
+}
+
+}  // namespace
+
+Scene scene_from_name(const std::string& name) {
+  if (name == "particles") return Scene::particles;
+  if (name == "porosity") return Scene::porosity;
+  if (name == "combined") return Scene::combined;
+  throw std::invalid_argument("frame scene \"" + name +
+                              "\" is not a scene: must be particles, porosity or combined");
+}
+
+const char* scene_name(Scene s) {
+  switch (s) {
+    case Scene::particles: return "particles";
+    case Scene::porosity: return "porosity";
+    case Scene::combined: return "combined";
+  }
+  return "?";
+}
+
+RunOutput::RunOutput(const std::string& run_dir, const OutputOptions& options, double bed_width,
+                     double bed_height, bool restart, double restart_time)
+    : dir_(run_dir),
+      options_(options),
+      width_(bed_width),
+      height_(bed_height),
+      restart_(restart),
+      restart_time_(restart_time) {
+  if (options_.frames) fs::create_directories(fs::path(dir_) / "frames");
+  worker_ = std::thread([this] { work(); });
+}
+
+RunOutput::~RunOutput() {
+  if (!finished_) {
+    try {
+      finish();
+    } catch (...) {
+    }
+  }
+}
+
+void RunOutput::submit(Snapshot&& s) {
+  const auto t0 = Clock::now();
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < 2 || !error_.empty(); });
+  stats_.solver_wait_ms += ms_since(t0);
+  if (!error_.empty()) throw std::runtime_error("output: " + error_);
+  queue_.push_back(std::move(s));
+  changed_.notify_all();
+}
+
+// The worker: every VTK object lives and dies on this thread.
+void RunOutput::work() {
+  try {
+    std::unique_ptr<SeriesWriter> particles, fields;
+    if (options_.series) {
+      particles = std::make_unique<SeriesWriter>(
+          restart_ ? SeriesWriter::resume(dir_, "particles", restart_time_ + 1e-12)
+                   : SeriesWriter(dir_, "particles"));
+      fields = std::make_unique<SeriesWriter>(
+          restart_ ? SeriesWriter::resume(dir_, "fields", restart_time_ + 1e-12)
+                   : SeriesWriter(dir_, "fields"));
+    }
+    std::vector<std::unique_ptr<SceneRenderer>> renderers;
+    for (Scene sc : options_.scenes)
+      renderers.push_back(std::make_unique<SceneRenderer>(sc, options_.scene, width_, height_));
+    for (;;) {
+      Snapshot s;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        changed_.wait(lock, [&] { return !queue_.empty() || done_; });
+        if (queue_.empty()) break;
+        s = std::move(queue_.front());
+      }
+      const ParticleFrame pf = s.particles.frame();
+      const FieldFrame ff = s.fields.frame();
+      if (s.series && particles) {
+        const auto t0 = Clock::now();
+        if (pf.n > 0) particles->write(pf);
+        if (ff.nx > 0) fields->write(ff, {ff.porosity != nullptr, options_.scene.bubble_threshold});
+        std::lock_guard<std::mutex> lock(mutex_);
+        stats_.series_ms += ms_since(t0);
+        ++stats_.series_written;
+      }
+      if (s.frame) {
+        for (std::size_t k = 0; k < renderers.size(); ++k) {
+          char name[64];
+          std::snprintf(name, sizeof name, "%s_%06ld.png", scene_name(options_.scenes[k]),
+                        s.frame_index);
+          const std::string path = (fs::path(dir_) / "frames" / name).string();
+          const FrameTiming t = renderers[k]->render_png(&pf, &ff, path);
+          std::lock_guard<std::mutex> lock(mutex_);
+          add(stats_.frame_ms, t);
+          ++stats_.frames_written;
+        }
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      queue_.pop_front();
+      changed_.notify_all();
+    }
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    error_ = e.what();
+    queue_.clear();
+    changed_.notify_all();
+  }
+}
+
+OutputStats RunOutput::finish() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    done_ = true;
+    changed_.notify_all();
+  }
+  if (worker_.joinable()) worker_.join();
+  finished_ = true;
+  if (!error_.empty()) throw std::runtime_error("output: " + error_);
+  if (options_.frames && options_.movie) {
+    for (Scene sc : options_.scenes) {
+      // every frame of the scene in the run directory (a restarted run's too)
+      const std::string prefix = std::string(scene_name(sc)) + "_";
+      std::vector<std::string> files;
+      for (const auto& e : fs::directory_iterator(fs::path(dir_) / "frames")) {
+        const std::string f = e.path().filename().string();
+        if (f.rfind(prefix, 0) == 0 && e.path().extension() == ".png") files.push_back(e.path().string());
+      }
+      std::sort(files.begin(), files.end());
+      if (files.size() < 2) continue;
+      const MovieReport r =
+          make_movies(files, (fs::path(dir_) / scene_name(sc)).string(), options_.movie_fps);
+      for (const auto& f : r.written) stats_.movies.push_back(f);
+      for (const auto& n : r.notes) stats_.notes.push_back(n);
+    }
+  }
+  return stats_;
+}
+
+}  // namespace bubblebed::render

@@ -1,0 +1,86 @@
+// render/run_output.hpp: the output of a run, on its own thread.
+//
+// The time loop hands over owning snapshots (only the fields asked for);
+// one worker thread owns every VTK object (the series writers and the
+// scene renderers with their OSMesa contexts) and writes the .vtu/.vti
+// series with their .pvd files and the PNG frames while the solver runs
+// on. The queue holds at most two snapshots: when drawing falls behind, the
+// solver waits, and that wait is measured and reported. finish() drains
+// the queue and makes the animations.
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "scenes.hpp"
+#include "series_reader.hpp"
+
+namespace bubblebed::render {
+
+struct OutputOptions {
+  bool series = false;                 // write particles.pvd and fields.pvd
+  bool frames = false;                 // render PNG frames
+  std::vector<Scene> scenes;           // which frames
+  SceneOptions scene;                  // size, colours, ranges
+  bool movie = true;                   // .ogv (and .mp4/.gif with ffmpeg) at finish()
+  int movie_fps = 25;
+};
+
+// What one output instant carries (empty vectors: not asked for).
+struct Snapshot {
+  ParticleData particles;
+  FieldData fields;
+  bool series = false;  // write it to the series
+  bool frame = false;   // draw it
+  long frame_index = 0; // frames/<scene>_<index>.png
+};
+
+struct OutputStats {
+  long series_written = 0, frames_written = 0;
+  double series_ms = 0.0;        // writing .vtu/.vti/.pvd
+  FrameTiming frame_ms;          // summed over frames
+  double solver_wait_ms = 0.0;   // the solver blocked on a full queue
+  std::vector<std::string> movies, notes;
+};
+
+class RunOutput {
+ public:
+  // Series resume after `restart_time` when restarting (entries up to it kept).
+  RunOutput(const std::string& run_dir, const OutputOptions& options, double bed_width,
+            double bed_height, bool restart, double restart_time);
+  ~RunOutput();
+  RunOutput(const RunOutput&) = delete;
+  RunOutput& operator=(const RunOutput&) = delete;
+
+  void submit(Snapshot&& s);
+  // Drains the queue, stops the worker, makes the movies; returns the
+  // totals. Rethrows an error of the worker.
+  OutputStats finish();
+
+ private:
+  void work();
+  void write(const Snapshot& s);
+
+  std::string dir_;
+  OutputOptions options_;
+  double width_, height_;
+  bool restart_;
+  double restart_time_;
+  std::deque<Snapshot> queue_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool done_ = false, finished_ = false;
+  std::string error_;
+  OutputStats stats_;
+  std::thread worker_;
+};
+
+// "particles", "porosity", "combined"; throws std::invalid_argument.
+Scene scene_from_name(const std::string& name);
+const char* scene_name(Scene s);
+
+}  // namespace bubblebed::render
