@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "analysis_plots.hpp"
 #include "reference_data.hpp"
 
 namespace bubblebed {
@@ -199,6 +200,8 @@ int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream&
     write_file(dir / "analysis_spectra.csv", spectra.str());
     out << markdown.str();
     for (const auto& n : a.notes) err << "warning: " << n << "\n";
+    for (const auto& png : render::write_analysis_plots(run_dir, run, embedded_experiment(), a))
+      out << "analyze: wrote " << png << "\n";
     return 0;
   } catch (const AnalysisError& e) {
     err << "error: " << e.what() << "\n";

@@ -7,6 +7,7 @@
 #   target_link_libraries(exe PRIVATE bubblebed_glx_shim bubblebed_render)
 #   set_target_properties(exe PROPERTIES ENABLE_EXPORTS ON)
 add_library(bubblebed_render STATIC
+  analysis_plots.cpp
   colour_maps.cpp
   layout.cpp
   movie.cpp
@@ -33,7 +34,7 @@ target_link_libraries(bubblebed_render PUBLIC
   VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::IOXML VTK::IOXMLParser
   VTK::RenderingAnnotation VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
-  PNG::PNG Threads::Threads)
+  PNG::PNG Threads::Threads bubblebed_solver)
 # The object factories (OpenGL renderer, FreeType text, 2D context device).
 vtk_module_autoinit(TARGETS bubblebed_render MODULES
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)

@@ -168,7 +168,11 @@ TEST(RunAnalysis, SyntheticRunGivesTheKnownFigures) {
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_TRUE(fs::exists(dir.path / "analysis.md"));
   EXPECT_TRUE(fs::exists(dir.path / "analysis_spectra.csv"));
-  EXPECT_EQ(read_text(dir.path / "analysis.md"), o.out);
+  // stdout: the table (as analysis.md), then the plots written
+  EXPECT_EQ(o.out.rfind(read_text(dir.path / "analysis.md"), 0), 0u);
+  for (const char* png : {"bed_height.png", "solids_fraction.png", "relative_pressure.png",
+                          "pressure_spectrum.png"})
+    EXPECT_TRUE(fs::exists(dir.path / png)) << png;
   EXPECT_NE(o.out.find("coupling = decoupled"), std::string::npos);
   EXPECT_EQ(o.out.find("Notes:"), std::string::npos) << "complete windows need no notes";
   const std::string csv = read_text(dir.path / "analysis.csv");

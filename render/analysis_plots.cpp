@@ -1,0 +1,84 @@
+#include "analysis_plots.hpp"
+
+#include <filesystem>
+
+#include "plots.hpp"
+#include "spectrum.hpp"
+
+namespace bubblebed::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+render::Series line(const std::string& name, const bubblebed::Series& s, LineStyle style,
+                    double offset = 0.0) {
+  render::Series out{name, s.t_s, s.value, style};
+  for (double& v : out.y) v -= offset;
+  return out;
+}
+
+render::Series spectrum_line(const std::string& name, const PowerSpectrum& p, double max_hz,
+                             LineStyle style) {
+  render::Series out{name, {}, {}, style};
+  for (std::size_t k = 1; k < p.frequency_hz.size() && p.frequency_hz[k] <= max_hz; ++k)
+    if (p.power[k] > 0.0) {
+      out.x.push_back(p.frequency_hz[k]);
+      out.y.push_back(p.power[k]);
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> write_analysis_plots(const std::string& dir, const RunSeries& raw,
+                                              const ExperimentSeries& experiment,
+                                              const RunAnalysis& analysis) {
+  std::vector<std::string> written;
+  const auto path = [&](const char* name) {
+    written.push_back((fs::path(dir) / name).string());
+    return written.back();
+  };
+  const auto smooth = [](const bubblebed::Series& s) {
+    return s.t_s.empty() ? s : moving_average(s, kRunSmoothing);
+  };
+  const std::string sim = "simulation (20 ms average)";
+  std::vector<render::Series> heights = {line(sim + ", 99% height", smooth(raw.bed_height_p99), LineStyle::solid)};
+  if (!raw.bed_height_profile.t_s.empty())
+    heights.push_back(line(sim + ", profile surface", smooth(raw.bed_height_profile), LineStyle::dotted));
+  heights.push_back(line("experiment (van Wachem et al. 2001)", experiment.bed_height, LineStyle::markers));
+  plot_lines(path("bed_height.png"), "Bed height", "time [s]", "bed height [m]", heights);
+
+  plot_lines(path("solids_fraction.png"), "Solids fraction at 45 mm", "time [s]",
+             "solids fraction [-]",
+             {line(sim, smooth(raw.solids_fraction), LineStyle::solid),
+              line("experiment (van Wachem et al. 2001)", experiment.solids_fraction,
+                   LineStyle::markers)});
+
+  // relative pressure: minus the mean over the paper's window 3-6 s
+  const bubblebed::Series p = smooth(raw.pressure);
+  const bubblebed::Series window = clip_to_window(p, 3.0, 6.0);
+  const double mean = window.t_s.size() >= 2 ? window_stats(window).mean : 0.0;
+  plot_lines(path("relative_pressure.png"), "Relative pressure at 45 mm", "time [s]",
+             "pressure - mean [Pa]",
+             {line(sim, p, LineStyle::solid, mean),
+              line("experiment (van Wachem et al. 2001)", experiment.relative_pressure,
+                   LineStyle::markers)});
+
+  std::vector<render::Series> spectra;
+  for (const SignalComparison& c : analysis.signals) {
+    if (c.name != "relative_pressure_45mm") continue;
+    if (!c.run.spectrum.power.empty())
+      spectra.push_back(spectrum_line("simulation, 3-6 s", c.run.spectrum, 20.0, LineStyle::solid));
+    if (!c.experiment.spectrum.power.empty())
+      spectra.push_back(
+          spectrum_line("experiment, 3-6 s", c.experiment.spectrum, 20.0, LineStyle::dashed));
+  }
+  if (!spectra.empty())
+    plot_spectrum(path("pressure_spectrum.png"), "Power spectrum of the relative pressure at 45 mm",
+                  "power [Pa^2 per bin]", spectra);
+  else
+    written.pop_back();
+  return written;
+}
+
+}  // namespace bubblebed::render

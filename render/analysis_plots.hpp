@@ -1,0 +1,22 @@
+// render/analysis_plots.hpp: the plots of `bubblebed analyze` (issue 5),
+// offscreen VTK charts as PNG next to the analysis table:
+//   bed_height.png         the run's bed heights against time, the experiment's overlaid
+//   solids_fraction.png    solids fraction at 45 mm, the experiment's overlaid
+//   relative_pressure.png  relative pressure at 45 mm, the experiment's overlaid
+//   pressure_spectrum.png  power spectra of the relative pressure in the paper's window
+// The run's signals are drawn as analysed (low-passed, run_analysis.hpp).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "run_analysis.hpp"
+
+namespace bubblebed::render {
+
+// Writes the four PNGs into dir; returns their paths.
+std::vector<std::string> write_analysis_plots(const std::string& dir, const RunSeries& run,
+                                              const ExperimentSeries& experiment,
+                                              const RunAnalysis& analysis);
+
+}  // namespace bubblebed::render
