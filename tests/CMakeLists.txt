@@ -9,7 +9,9 @@ target_link_libraries(bubblebed_tests PRIVATE bubblebed_glx_shim bubblebed_cli b
                       GTest::gtest_main)
 set_target_properties(bubblebed_tests PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(bubblebed_tests PRIVATE
-  BUBBLEBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  BUBBLEBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BUBBLEBED_APP="$<TARGET_FILE:bubblebed>")
+add_dependencies(bubblebed_tests bubblebed)  # the interrupt test runs the app itself
 gtest_discover_tests(bubblebed_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60

@@ -8,6 +8,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -109,11 +111,19 @@ TEST(RunCommand, BadRunOptionsAreRejected) {
 TEST(RunCommand, InterruptSavesTheStateAndRestartContinues) {
   fs::remove_all("small_run");
   ASSERT_EQ(bubblebed_cli({"pack"}).code, 0);
+  // the app in a process of its own (a fork of this multi-threaded test
+  // process could not safely start OpenMP or Mesa threads)
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    const Outcome o = bubblebed_cli({"run", "--end_time", "100"});
-    _exit(o.code);
+    const char* argv[] = {BUBBLEBED_APP, "run", "--end_time", "100", "--domain_width", "0.02",
+                          "--particle_count", "100", "--grid_nx", "4", "--pack_file",
+                          "small_run/packed.bbck", "--run_dir", "small_run/run", "--threads", "1",
+                          nullptr};
+    freopen("/dev/null", "w", stdout);
+    freopen("/dev/null", "w", stderr);
+    execv(BUBBLEBED_APP, const_cast<char* const*>(argv));
+    _exit(127);
   }
   // let it run a while, then interrupt it as Ctrl-C would
   for (int k = 0; k < 100 && !fs::exists("small_run/run/diagnostics.csv"); ++k) usleep(50000);
