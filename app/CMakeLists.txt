@@ -18,6 +18,7 @@ add_library(bubblebed_cli STATIC
   case_options.cpp
   cli.cpp
   pack_command.cpp
+  render_command.cpp
   run_command.cpp
   run_snapshot.cpp
 )

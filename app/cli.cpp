@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "case_options.hpp"
 #include "analyze_command.hpp"
 #include "pack_command.hpp"
+#include "render_command.hpp"
 #include "run_command.hpp"
 
 namespace bubblebed {
@@ -23,6 +26,16 @@ namespace {
 // names the case file.
 std::vector<std::string> case_as_option(int argc, const char* const* argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  // `render RUN_DIR`: the run's resolved case is the case file
+  if (args.size() >= 2 && args[0] == "render" &&
+      std::find(args.begin(), args.end(), "--case") == args.end()) {
+    for (std::size_t k = 1; k < args.size(); ++k) {
+      if (args[k][0] == '-') { ++k; continue; }  // an option and its value
+      const std::string toml = args[k] + "/case.toml";
+      if (std::ifstream(toml)) args.insert(args.begin(), {"--case", toml});
+      break;
+    }
+  }
   const auto is_toml = [](const std::string& a) {
     return a.size() > 5 && a.compare(a.size() - 5, 5, ".toml") == 0 && a[0] != '-';
   };
@@ -64,6 +77,13 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                  "frequency, cycles; writes RUN_DIR/analysis.{md,csv}");
   std::string analyze_dir;
   analyze->add_option("run_dir", analyze_dir, "run directory (of bubblebed run)")->required();
+  auto* render_cmd = app.add_subcommand(
+      "render", "frames and animations from the saved series of a run (no re-simulation), "
+                "with the frame_* options of RUN_DIR/case.toml unless given here");
+  std::string render_dir;
+  render_cmd->add_option("run_dir", render_dir, "run directory (of bubblebed run)")->required();
+  add_case_options(*render_cmd, c);
+  render_cmd->fallthrough();
   auto* bench = app.add_subcommand("bench", "benchmarks that print figures");
   bench->require_subcommand(1);
   auto* bench_dem = bench->add_subcommand("dem", "ns per particle-step of the settled bed");
@@ -121,6 +141,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   if (c.threads > 0) omp_set_num_threads(c.threads);
   try {
     if (pack->parsed()) return pack_command(c, out, err);
+    if (render_cmd->parsed()) return render_command(c, render_dir, out, err);
     if (run->parsed()) {
       if (run_restart && run_overwrite) {
         err << "error: --restart and --overwrite exclude each other\n";

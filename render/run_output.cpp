@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -159,6 +160,57 @@ OutputStats RunOutput::finish() {
     }
   }
   return stats_;
+}
+
+}  // namespace bubblebed::render
+
+namespace bubblebed::render {
+
+OutputStats render_saved_series(const std::string& run_dir, const OutputOptions& options) {
+  const fs::path dir(run_dir);
+  const fs::path particles_pvd = dir / "particles.pvd", fields_pvd = dir / "fields.pvd";
+  if (!fs::exists(particles_pvd) && !fs::exists(fields_pvd))
+    throw std::runtime_error("no saved series in " + run_dir +
+                             " (particles.pvd, fields.pvd): run with output_interval > 0");
+  const std::vector<SeriesEntry> particles =
+      fs::exists(particles_pvd) ? read_pvd(particles_pvd.string()) : std::vector<SeriesEntry>{};
+  const std::vector<SeriesEntry> fields =
+      fs::exists(fields_pvd) ? read_pvd(fields_pvd.string()) : std::vector<SeriesEntry>{};
+  OutputOptions o = options;
+  o.series = false;
+  o.frames = true;
+  // the bed from the first file
+  double width = 0.0, height = 0.0;
+  if (!particles.empty()) {
+    const ParticleData p = load_particles((dir / particles.front().file).string());
+    width = p.width;
+    height = p.height;
+  } else if (!fields.empty()) {
+    const FieldData f = load_fields((dir / fields.front().file).string());
+    width = f.nx * f.dx;
+    height = f.ny * f.dy;
+  }
+  RunOutput out(run_dir, o, width, height, false, 0.0);
+  const std::size_t n = std::max(particles.size(), fields.size());
+  std::size_t k_field = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    Snapshot s;
+    s.frame = true;
+    s.frame_index = static_cast<long>(k);
+    double t = 0.0;
+    if (k < particles.size()) {
+      s.particles = load_particles((dir / particles[k].file).string());
+      t = particles[k].time;
+    }
+    // the fields file of the same instant, if any
+    while (k_field < fields.size() && fields[k_field].time < t - 1e-9 && k < particles.size())
+      ++k_field;
+    if (k_field < fields.size() &&
+        (k >= particles.size() || std::abs(fields[k_field].time - t) < 1e-9))
+      s.fields = load_fields((dir / fields[k_field++].file).string());
+    out.submit(std::move(s));
+  }
+  return out.finish();
 }
 
 }  // namespace bubblebed::render

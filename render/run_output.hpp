@@ -84,3 +84,14 @@ Scene scene_from_name(const std::string& name);
 const char* scene_name(Scene s);
 
 }  // namespace bubblebed::render
+
+namespace bubblebed::render {
+
+// `bubblebed render RUN_DIR`: frames (and the animations) from the saved
+// series of a run, no re-simulation: for every instant of particles.pvd
+// (and fields.pvd at the same time), each scene of `options` into
+// RUN_DIR/frames/<scene>_<index>.png, index = the instant's position.
+// Throws std::runtime_error when the series are missing or unreadable.
+OutputStats render_saved_series(const std::string& run_dir, const OutputOptions& options);
+
+}  // namespace bubblebed::render
