@@ -9,3 +9,6 @@ set_target_properties(bench_render PROPERTIES ENABLE_EXPORTS ON)
 #   bench_coupling: the coupling kernels on the settled default bed
 add_executable(bench_coupling bench_coupling.cpp)
 target_link_libraries(bench_coupling PRIVATE bubblebed_solver)
+#   bench_run: the solver alone (no diagnostics, no output), wall time per simulated second
+add_executable(bench_run bench_run.cpp)
+target_link_libraries(bench_run PRIVATE bubblebed_solver)

@@ -1,9 +1,15 @@
 #!/usr/bin/env bash
-# The main job: set up, build (Release) and run the default case.
-# For now (issue 2) the main job is the packing stage: it writes
-# out/packed.bbck, the settled bed that later runs start from.
+# The main job: set up, build (Release) and run the default case (the
+# paper's bed, 6 s; packing first if out/packed.bbck is absent), then
+# analyze it. Writes out/run/: case.toml, diagnostics.csv, checkpoint.bbck,
+# particles.pvd + fields.pvd (ParaView series), frames/*.png,
+# combined.ogv, analysis.md/.csv and the plots (*.png).
+# Extra arguments go to `bubblebed run` (e.g. --end_time 1).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh"
 cd "$root"
-"${BUILD_DIR:-$root/build}/app/bubblebed" pack "$@"
+app="${BUILD_DIR:-$root/build}/app/bubblebed"
+"$app" run --overwrite "$@"
+run_dir="$("$app" case --resolved "$@" | sed -n 's/^run_dir = "\(.*\)".*/\1/p')"
+"$app" analyze "$run_dir"

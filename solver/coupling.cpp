@@ -96,28 +96,38 @@ void Coupling::decoupled_face_sources(const GasSolver& gas) {
     const double w = area[a] + area[b];
     return w > 0.0 ? (area[a] * f[a] + area[b] * f[b]) / w : 0.0;
   };
-  beta_x_.fill(0.0);
-  vp_x_.fill(0.0);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 1; i < nx; ++i) {
-      const int a = (i - 1) + nx * j, b = i + nx * j, f = beta_x_.index(i, j);
-      const double eps_f = 0.5 * (eps[a] + eps[b]);
-      const double vpn = mean_particle(up, a, b), vpt = mean_particle(vp, a, b);
-      const double slip = std::hypot(u[f] - vpn, 0.5 * (gas_vc_[a] + gas_vc_[b]) - vpt);
-      beta_x_[f] = gidaspow_beta(eps_f, slip, d, mu, rho);
-      vp_x_[f] = vpn;
-    }
-  beta_y_.fill(0.0);
-  vp_y_.fill(0.0);
-  for (int j = 1; j <= ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int a = i + nx * (j - 1), b = j < ny ? i + nx * j : a, f = beta_y_.index(i, j);
-      const double eps_f = 0.5 * (eps[a] + eps[b]);
-      const double vpn = mean_particle(vp, a, b), vpt = mean_particle(up, a, b);
-      const double slip = std::hypot(v[f] - vpn, 0.5 * (gas_uc_[a] + gas_uc_[b]) - vpt);
-      beta_y_[f] = gidaspow_beta(eps_f, slip, d, mu, rho);
-      vp_y_[f] = vpn;
-    }
+  // one row of x-faces and one of y-faces per task (the faces are independent)
+  const auto x_face = [&](int i, int j) {
+    const int a = (i - 1) + nx * j, b = i + nx * j, f = beta_x_.index(i, j);
+    const double eps_f = 0.5 * (eps[a] + eps[b]);
+    const double vpn = mean_particle(up, a, b), vpt = mean_particle(vp, a, b);
+    const double sn = u[f] - vpn, st = 0.5 * (gas_vc_[a] + gas_vc_[b]) - vpt;
+    beta_x_[f] = gidaspow_beta(eps_f, std::sqrt(sn * sn + st * st), d, mu, rho);
+    vp_x_[f] = vpn;
+  };
+  const auto y_face = [&](int i, int j) {
+    const int a = i + nx * (j - 1), b = j < ny ? i + nx * j : a, f = beta_y_.index(i, j);
+    const double eps_f = 0.5 * (eps[a] + eps[b]);
+    const double vpn = mean_particle(vp, a, b), vpt = mean_particle(up, a, b);
+    const double sn = v[f] - vpn, st = 0.5 * (gas_uc_[a] + gas_uc_[b]) - vpt;
+    beta_y_[f] = gidaspow_beta(eps_f, std::sqrt(sn * sn + st * st), d, mu, rho);
+    vp_y_[f] = vpn;
+  };
+  parallel_for(
+      ny + 1,
+      [&](long j0, long j1) {
+        for (int j = static_cast<int>(j0); j < j1; ++j) {
+          if (j < ny) {
+            beta_x_(0, j) = beta_x_(nx, j) = vp_x_(0, j) = vp_x_(nx, j) = 0.0;  // walls
+            for (int i = 1; i < nx; ++i) x_face(i, j);
+          }
+          if (j == 0)
+            for (int i = 0; i < nx; ++i) beta_y_(i, 0) = vp_y_(i, 0) = 0.0;  // inlet
+          else
+            for (int i = 0; i < nx; ++i) y_face(i, j);
+        }
+      },
+      8);
 }
 
 // The classic scheme: K_i at the grid porosity interpolated to the
@@ -143,7 +153,8 @@ void Coupling::coupled_face_sources(const Particles& p, const GasSolver& gas) {
         if (sy.w[q] != 0.0) vi += sy.w[q] * v[y_face_of(sy, q, nx)];
       }
       const double eps = interpolate_cells(g, grid_porosity_.porosity(), p.x[i], p.y[i]);
-      drag_coefficient_[i] = drag(eps, std::hypot(ui - p.vx[i], vi - p.vy[i]));
+      const double wx = ui - p.vx[i], wy = vi - p.vy[i];
+      drag_coefficient_[i] = drag(eps, std::sqrt(wx * wx + wy * wy));
       ux_shares_[i] = sx;
       vy_shares_[i] = sy;
     }

@@ -325,12 +325,14 @@ double Dem::potential_energy(const Particles& p) const {
 }
 
 double Dem::max_overlap(const Particles& p) const {
-  double worst = 0.0;
+  // the closest listed pair, by squared distance (one sqrt at the end)
+  double closest2 = diameter_ * diameter_;
   for (std::size_t k = 0; k < list_.pair_count(); ++k) {
     const int i = list_.first_of(k), j = list_.partner(k);
-    const double dist = std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]);
-    worst = std::max(worst, diameter_ - dist);
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    closest2 = std::min(closest2, dx * dx + dy * dy);
   }
+  double worst = diameter_ - std::sqrt(closest2);
   for (std::size_t i = 0; i < p.size(); ++i)
     worst = std::max({worst, radius_ - p.x[i], p.x[i] + radius_ - box_.width, radius_ - p.y[i],
                       p.y[i] + radius_ - box_.height});
