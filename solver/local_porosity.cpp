@@ -33,13 +33,22 @@ double pair_row(double xi, double yi, const double* __restrict xs, const double*
 
 LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_reserve)
     : params_(p) {
-  const double min_cell = 0.5 * kQuinticSupport * p.smoothing_length;
-  ncx_ = std::max(1, static_cast<int>(p.width / min_cell));
-  ncy_ = std::max(1, static_cast<int>(p.height / min_cell));
+  const double l = p.smoothing_length, support = kQuinticSupport * l;
+  ncx_ = std::max(1, static_cast<int>(p.width / (kColumnWidth * l)));
+  ncy_ = std::max(1, static_cast<int>(p.height / (kRowHeight * l)));
   cell_x_ = p.width / ncx_;
   cell_y_ = p.height / ncy_;
-  inv_l_ = 1.0 / p.smoothing_length;
-  pair_factor_ = quintic_normalisation(p.smoothing_length) * M_PI / 6.0 * p.diameter * p.diameter;
+  // columns to either side within the support for each row above: the
+  // nearest points of two cells m rows apart are (m - 1) rows apart
+  const int rows_above = static_cast<int>(std::ceil(support / cell_y_));
+  reach_.assign(rows_above + 1, 0);
+  for (int m = 0; m <= rows_above; ++m) {
+    const double dy = std::max(0, m - 1) * cell_y_;
+    const double half = std::sqrt(std::max(0.0, support * support - dy * dy));
+    reach_[m] = static_cast<int>(std::ceil(half / cell_x_));
+  }
+  inv_l_ = 1.0 / l;
+  pair_factor_ = quintic_normalisation(l) * M_PI / 6.0 * p.diameter * p.diameter;
   start_.assign(static_cast<std::size_t>(ncx_) * ncy_ + 1, 0);
   for (auto* v : {&xs_, &ys_, &acc_[0], &acc_[1], &solids_sum_}) v->reserve(n_reserve);
   cell_of_.reserve(n_reserve);
@@ -82,18 +91,22 @@ void LocalPorosity::sum_strip(int strip) {
   std::vector<double>& acc = acc_[strip];
   std::fill(acc.begin(), acc.end(), 0.0);
   const int row0 = strip == 0 ? 0 : split_row_, row1 = strip == 0 ? split_row_ : ncy_;
+  const int rows_above = static_cast<int>(reach_.size()) - 1;
   long candidates = 0;
   for (int cy = row0; cy < row1; ++cy) {
     for (int cx = 0; cx < ncx_; ++cx) {
       const int c = cx + ncx_ * cy;
-      const int left = std::max(cx - 2, 0), right = std::min(cx + 2, ncx_ - 1);
       for (int i = start_[c]; i < start_[c + 1]; ++i) {
         // own row: the rest of the own cell and the cells to the right
-        double sum = pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), i + 1,
-                              start_[right + ncx_ * cy + 1], inv_l_);
-        candidates += start_[right + ncx_ * cy + 1] - i - 1;
-        for (int r = cy + 1; r <= std::min(cy + 2, ncy_ - 1); ++r) {
-          const int j0 = start_[left + ncx_ * r], j1 = start_[right + ncx_ * r + 1];
+        const int j_end = start_[std::min(cx + reach_[0], ncx_ - 1) + ncx_ * cy + 1];
+        double sum = pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), i + 1, j_end,
+                              inv_l_);
+        candidates += j_end - i - 1;
+        // the rows above, each over the columns the support can reach
+        for (int m = 1; m <= rows_above && cy + m < ncy_; ++m) {
+          const int r = cy + m;
+          const int j0 = start_[std::max(cx - reach_[m], 0) + ncx_ * r];
+          const int j1 = start_[std::min(cx + reach_[m], ncx_ - 1) + ncx_ * r + 1];
           sum += pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), j0, j1, inv_l_);
           candidates += j1 - j0;
         }

@@ -9,13 +9,15 @@
 // 3D-like solids fraction. No wall correction (the paper's reading): a
 // kernel cut by a wall sees fewer neighbours.
 //
-// Method: the particles are binned into square-ish cells of side >= 1.5 l,
-// so the support 3 l of a particle lies within +-2 cells; binned by a
-// counting sort, the cells of one row are contiguous, so each particle
-// meets its neighbours in three contiguous index ranges (its own row to
-// the right, the two rows above) and every pair is evaluated once
-// (symmetric: W_ij adds to both sums). The pair loop has no branch (the
-// kernel is zero beyond 3 l) and vectorises.
+// Method: the particles are binned by a counting sort into cells of at
+// least 1.5 l x 1.5 l, so that the cells of one row are contiguous in
+// memory and the support 3 l lies within +-2 cells; a particle meets its
+// neighbours in one contiguous index range per row: its own row to the
+// right and each of the two rows above over the columns the support can
+// reach. (Finer cells, l/4 x l/2, cut the candidate pairs by 36% but made
+// the sum slower: the loops over shorter ranges cost more per pair.)
+// Every pair is evaluated once (symmetric: W_ij adds to both sums). The
+// pair loop has no branch (the kernel is zero beyond 3 l) and vectorises.
 //
 // Threads: the cell rows are split into two strips of about n/2 particles
 // each, each with its own sums, added in a fixed order: the result is the
@@ -53,7 +55,9 @@ class LocalPorosity {
   void sum_strip(int strip);
 
   LocalPorosityParameters params_;
+  static constexpr double kColumnWidth = 1.5, kRowHeight = 1.5;  // l
   int ncx_, ncy_;
+  std::vector<int> reach_;     // columns to either side, per row offset 0, 1, ...
   double cell_x_, cell_y_;     // m
   double inv_l_;               // 1/m
   double pair_factor_;         // alpha (pi/6) d^2: f_ij = pair_factor_ * shape(q)
