@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   Simulation sim(c, p);
   while (sim.time() < 0.02) sim.step();
   StepTimes sum;
+  long outer = 0, cg = 0;
   const long steps = std::lround(seconds / c.cfd_dt);
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
     sum.local_porosity += t.local_porosity;
     sum.grid_porosity += t.grid_porosity;
     sum.gas += t.gas;
+    outer += sim.gas_report().outer_iterations;
+    cg += sim.gas_report().pressure_iterations;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double sim_s = steps * c.cfd_dt;
@@ -45,5 +48,7 @@ int main(int argc, char** argv) {
               c.coupling.c_str(), sim_s, wall / sim_s, sum.dem / sim_s, sum.local_porosity / sim_s,
               sum.grid_porosity / sim_s, sum.gas / sim_s,
               (wall - sum.dem - sum.local_porosity - sum.grid_porosity - sum.gas) / sim_s);
+  std::printf("gas: %.2f SIMPLER outer iterations and %.2f CG iterations per step\n",
+              static_cast<double>(outer) / steps, static_cast<double>(cg) / steps);
   return 0;
 }
