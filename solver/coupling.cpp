@@ -191,6 +191,14 @@ void Coupling::coupled_face_sources(const Particles& p, const GasSolver& gas) {
   }
 }
 
+bool Coupling::prepare_local_porosity(const Particles& p, long step) {
+  if (params_.scheme != CouplingScheme::Decoupled || step % params_.local_porosity_interval != 0)
+    return false;
+  local_porosity_.prepare(p.x.data(), p.y.data(), p.size());
+  local_prepared_ = true;
+  return true;
+}
+
 void Coupling::update_particle_forces(Particles& p, const GasSolver& gas, long step) {
   const std::size_t n = p.size();
   for (auto* v : {&ug_, &vg_, &dpdx_, &dpdy_}) v->resize(n);
@@ -218,7 +226,12 @@ void Coupling::update_particle_forces(Particles& p, const GasSolver& gas, long s
 // the drag at the bilinearly interpolated gas velocity.
 void Coupling::decoupled_drag(Particles& p, long step) {
   const std::size_t n = p.size();
-  if (step % params_.local_porosity_interval == 0) {
+  if (local_prepared_) {  // summed beside the gas step
+    const auto t0 = std::chrono::steady_clock::now();
+    local_porosity_.finish(p.local_porosity.data());
+    local_seconds_ = seconds_since(t0);
+    local_prepared_ = false;
+  } else if (step % params_.local_porosity_interval == 0) {
     const auto t0 = std::chrono::steady_clock::now();
     local_porosity_.compute(p.x.data(), p.y.data(), n, p.local_porosity.data());
     local_seconds_ = seconds_since(t0);

@@ -79,6 +79,13 @@ class Coupling {
   // and the momentum exchange of the step. `step` counts CFD steps.
   void update_particle_forces(Particles& p, const GasSolver& gas, long step);
 
+  // The local-porosity sum of the coming update_particle_forces(p, gas,
+  // step), started early so that it can run beside the gas step: true if
+  // due at `step` (decoupled scheme); then call local_porosity_work() from
+  // any threads before update_particle_forces().
+  bool prepare_local_porosity(const Particles& p, long step);
+  void local_porosity_work() { local_porosity_.work(); }
+
   const CellField& porosity() const { return grid_porosity_.porosity(); }
   const GridPorosity& grid_porosity() const { return grid_porosity_; }
   const XFaceField& beta_x() const { return beta_x_; }
@@ -118,6 +125,7 @@ class Coupling {
   std::vector<double> ug_, vg_, dpdx_, dpdy_;
   MomentumExchange exchange_;
   double local_seconds_ = 0.0, grid_seconds_ = 0.0;
+  bool local_prepared_ = false;  // prepare_local_porosity() ran for the coming update
 };
 
 }  // namespace bubblebed

@@ -50,7 +50,8 @@ LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_res
   inv_l_ = 1.0 / l;
   pair_factor_ = quintic_normalisation(l) * M_PI / 6.0 * p.diameter * p.diameter;
   start_.assign(static_cast<std::size_t>(ncx_) * ncy_ + 1, 0);
-  for (auto* v : {&xs_, &ys_, &acc_[0], &acc_[1], &solids_sum_}) v->reserve(n_reserve);
+  for (auto* v : {&xs_, &ys_, &solids_sum_}) v->reserve(n_reserve);
+  for (auto& a : acc_) a.reserve(n_reserve);
   cell_of_.reserve(n_reserve);
   order_.reserve(n_reserve);
 }
@@ -80,17 +81,21 @@ void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
     xs_[k] = x[order_[k]];
     ys_[k] = y[order_[k]];
   }
-  // strip 0 holds the rows below split_row_, about half the particles
-  split_row_ = 0;
-  while (split_row_ < ncy_ && 2 * start_[ncx_ * (split_row_ + 1)] <= static_cast<int>(n))
-    ++split_row_;
+  // strip s ends at the first row with at least (s+1) n / kStrips particles below
+  int row = 0;
+  for (int s = 0; s < kStrips; ++s) {
+    strip_row_[s] = row;
+    const long target = (s + 1) * static_cast<long>(n) / kStrips;
+    while (row < ncy_ && start_[ncx_ * row] < target) ++row;
+  }
+  strip_row_[kStrips] = ncy_;
 }
 
 // The pairs whose first particle lies in the rows of one strip.
 void LocalPorosity::sum_strip(int strip) {
   std::vector<double>& acc = acc_[strip];
   std::fill(acc.begin(), acc.end(), 0.0);
-  const int row0 = strip == 0 ? 0 : split_row_, row1 = strip == 0 ? split_row_ : ncy_;
+  const int row0 = strip_row_[strip], row1 = strip_row_[strip + 1];
   const int rows_above = static_cast<int>(reach_.size()) - 1;
   long candidates = 0;
   for (int cy = row0; cy < row1; ++cy) {
@@ -117,27 +122,42 @@ void LocalPorosity::sum_strip(int strip) {
   strip_candidates_[strip] = candidates;
 }
 
-void LocalPorosity::compute(const double* x, const double* y, std::size_t n, double* eps) {
+void LocalPorosity::prepare(const double* x, const double* y, std::size_t n) {
   bin(x, y, n);
-  acc_[0].resize(n);
-  acc_[1].resize(n);
+  for (auto& a : acc_) a.resize(n);
   solids_sum_.resize(n);
-  if (omp_get_max_threads() == 1) {
-    sum_strip(0);
-    sum_strip(1);
-  } else {
-#pragma omp parallel num_threads(2)
-    sum_strip(omp_get_thread_num());
-  }
-  candidates_ = strip_candidates_[0] + strip_candidates_[1];
-  // the self term W(0) and eq (3) with the floor
+  next_strip_.store(0);
+}
+
+void LocalPorosity::work() {
+  for (int s = next_strip_.fetch_add(1); s < kStrips; s = next_strip_.fetch_add(1)) sum_strip(s);
+}
+
+void LocalPorosity::finish(double* eps) {
+  candidates_ = 0;
+  for (long c : strip_candidates_) candidates_ += c;
+  // the self term W(0) and eq (3) with the floor; the strips in a fixed order
   const double self = quintic_shape(0.0);
+  const std::size_t n = solids_sum_.size();
   for (std::size_t k = 0; k < n; ++k) {
-    const double s = pair_factor_ * (self + acc_[0][k] + acc_[1][k]);
+    double sum = self;
+    for (const auto& a : acc_) sum += a[k];
+    const double s = pair_factor_ * sum;
     const int i = order_[k];
     solids_sum_[i] = s;
     eps[i] = std::max(1.0 - params_.lambda * s, params_.porosity_min);
   }
+}
+
+void LocalPorosity::compute(const double* x, const double* y, std::size_t n, double* eps) {
+  prepare(x, y, n);
+  if (omp_get_max_threads() == 1) {
+    work();
+  } else {
+#pragma omp parallel num_threads(2)
+    work();
+  }
+  finish(eps);
 }
 
 }  // namespace bubblebed

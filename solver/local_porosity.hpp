@@ -19,11 +19,16 @@
 // Every pair is evaluated once (symmetric: W_ij adds to both sums). The
 // pair loop has no branch (the kernel is zero beyond 3 l) and vectorises.
 //
-// Threads: the cell rows are split into two strips of about n/2 particles
-// each, each with its own sums, added in a fixed order: the result is the
-// same for any thread count. No allocation after the first call.
+// Threads: the cell rows are split into kStrips strips of about n/kStrips
+// particles, each summed into its own array by whichever thread claims it
+// and added in a fixed order at the end: the result is the same for any
+// thread count and any claiming order. prepare() / work() / finish() let a
+// caller run the sum beside other work (the gas step, simulation.cpp): any
+// number of threads may call work() between prepare() and finish(). No
+// allocation after the first call.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -44,6 +49,13 @@ class LocalPorosity {
   // eps_i of eq (3), floored at eps_min, for particles (x[i], y[i]), i < n.
   void compute(const double* x, const double* y, std::size_t n, double* eps);
 
+  // compute() in three parts: bin the particles; sum the strips (claimed
+  // one at a time; call from one or more threads); eq (3) into eps.
+  void prepare(const double* x, const double* y, std::size_t n);
+  void work();
+  void finish(double* eps);
+  static constexpr int kStrips = 8;
+
   // sum_j f_ij of the last compute() (before lambda and the floor), per particle.
   const std::vector<double>& solids_sum() const { return solids_sum_; }
   const LocalPorosityParameters& parameters() const { return params_; }
@@ -63,11 +75,12 @@ class LocalPorosity {
   double pair_factor_;         // alpha (pi/6) d^2: f_ij = pair_factor_ * shape(q)
   std::vector<int> cell_of_, start_, order_;
   std::vector<double> xs_, ys_;    // positions in cell order
-  std::vector<double> acc_[2];     // per-strip sums of shape(q_ij), cell order
+  std::vector<double> acc_[kStrips];  // per-strip sums of shape(q_ij), cell order
   std::vector<double> solids_sum_;
-  int split_row_ = 0;              // strip 0: rows < split_row_
+  int strip_row_[kStrips + 1] = {};   // strip s: rows strip_row_[s] .. strip_row_[s+1]-1
+  std::atomic<int> next_strip_{0};
   long candidates_ = 0;
-  long strip_candidates_[2] = {0, 0};
+  long strip_candidates_[kStrips] = {};
 };
 
 }  // namespace bubblebed

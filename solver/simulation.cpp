@@ -1,6 +1,9 @@
 #include "simulation.hpp"
 
+#include <omp.h>
+
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <sstream>
 
@@ -78,10 +81,32 @@ void Simulation::step() {
   // eqs (6)-(8), (11): grid porosity, beta and v_p on the faces
   coupling_.update_gas_sources(particles_, gas_);
   const auto t2 = Clock::now();
-  // eqs (9)-(10): SIMPLER with d eps/dt from the last step's porosity
-  gas_report_ = gas_.step({coupling_.porosity(), eps_previous_, coupling_.beta_x(),
-                           coupling_.beta_y(), coupling_.particle_u(), coupling_.particle_v(),
-                           case_.cfd_dt});
+  // eqs (9)-(10): SIMPLER with d eps/dt from the last step's porosity, one
+  // thread; beside it (the positions are final) the kernel sum of eqs
+  // (1)-(3) on the other thread, joined by this one when the gas is done
+  const GasStepInput gas_input{coupling_.porosity(),   eps_previous_,         coupling_.beta_x(),
+                               coupling_.beta_y(),     coupling_.particle_u(), coupling_.particle_v(),
+                               case_.cfd_dt};
+  double gas_seconds = 0.0;
+  if (omp_get_max_threads() > 1 && coupling_.prepare_local_porosity(particles_, steps_ + 1)) {
+    std::exception_ptr failure;
+#pragma omp parallel num_threads(2)
+    {
+      if (omp_get_thread_num() == 0) {
+        try {
+          gas_report_ = gas_.step(gas_input);
+        } catch (...) {
+          failure = std::current_exception();
+        }
+        gas_seconds = seconds(t2, Clock::now());
+      }
+      coupling_.local_porosity_work();
+    }
+    if (failure) std::rethrow_exception(failure);
+  } else {
+    gas_report_ = gas_.step(gas_input);
+    gas_seconds = seconds(t2, Clock::now());
+  }
   eps_previous_ = coupling_.porosity();
   const auto t3 = Clock::now();
   ++steps_;
@@ -89,9 +114,10 @@ void Simulation::step() {
   coupling_.update_particle_forces(particles_, gas_, steps_);
   const auto t4 = Clock::now();
   times_.dem = seconds(t0, t1);
-  times_.gas = seconds(t2, t3);
+  times_.gas = gas_seconds;
+  // the kernel sum's time not hidden behind the gas step
+  times_.local_porosity = seconds(t2, t3) - gas_seconds + coupling_.local_porosity_seconds();
   times_.grid_porosity = seconds(t1, t2) + seconds(t3, t4) - coupling_.local_porosity_seconds();
-  times_.local_porosity = coupling_.local_porosity_seconds();
   check_guards();
 }
 
