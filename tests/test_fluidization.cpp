@@ -50,11 +50,12 @@ std::vector<CurvePoint> fluidization_curve(const char* scheme) {
   Simulation sim(c, bed_test::packed(c));
   for (double U : {0.2, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.2}) {
     sim.set_inlet_velocity(U);
-    // a fixed bed is steady quickly; a bubbling bed is averaged over 0.4 s
+    // a fixed bed is steady quickly; a bubbling bed is averaged over 0.8 s
+    // (some 3-4 bubble cycles: the mean of a 0.4 s window scattered by 5%)
     // after 0.2 s to adjust
     const bool fixed = U < 0.55;
     const double t_start = sim.time() + (fixed ? 0.05 : 0.2);
-    const double t_end = t_start + (fixed ? 0.05 : 0.4);
+    const double t_end = t_start + (fixed ? 0.05 : 0.8);
     double sum = 0.0, sum2 = 0.0;
     long n = 0;
     while (sim.time() < t_end - 1e-12) {
