@@ -23,8 +23,6 @@ namespace fs = std::filesystem;
 volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void on_signal(int) { g_interrupted = 1; }
 
-long steps_of(double interval, double dt) { return std::max(1L, std::lround(interval / dt)); }
-
 void add(StepTimes& a, const StepTimes& b) {
   a.dem += b.dem;
   a.local_porosity += b.local_porosity;
@@ -157,8 +155,8 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   if (!restart) observe();
 
   const long end = std::lround(c.end_time / c.cfd_dt);
-  const long sample = steps_of(c.diagnostics_interval, c.cfd_dt);
-  const long every_checkpoint = steps_of(c.checkpoint_interval, c.cfd_dt);
+  const long sample = steps_per_interval(c.diagnostics_interval, c.cfd_dt);
+  const long every_checkpoint = steps_per_interval(c.checkpoint_interval, c.cfd_dt);
   g_interrupted = 0;
   auto* old_int = std::signal(SIGINT, on_signal);
   auto* old_term = std::signal(SIGTERM, on_signal);

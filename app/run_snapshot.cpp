@@ -7,10 +7,6 @@
 namespace bubblebed {
 namespace {
 
-long steps_of(double interval, double dt) {
-  return interval > 0.0 ? std::max(1L, std::lround(interval / dt)) : 0;
-}
-
 // What the frames need: positions and the colour field of the particles,
 // the grid porosity of the porosity scene.
 struct FrameNeeds {
@@ -97,8 +93,12 @@ void copy_fields(const Simulation& s, const Case& c, bool series, const FrameNee
 
 }  // namespace
 
+long steps_per_interval(double interval, double dt) {
+  return interval > 0.0 ? std::max(1L, std::lround(interval / dt)) : 0;
+}
+
 OutputPlan output_plan(const Case& c) {
-  return {steps_of(c.output_interval, c.cfd_dt), steps_of(c.frame_interval, c.cfd_dt)};
+  return {steps_per_interval(c.output_interval, c.cfd_dt), steps_per_interval(c.frame_interval, c.cfd_dt)};
 }
 
 render::OutputOptions output_options(const Case& c) {

@@ -16,6 +16,9 @@ struct OutputPlan {
   bool frame_at(long step) const { return frame_every > 0 && step % frame_every == 0; }
 };
 
+// CFD steps in a simulated-time interval (at least 1); 0 for interval 0.
+long steps_per_interval(double interval, double dt);
+
 OutputPlan output_plan(const Case& c);
 render::OutputOptions output_options(const Case& c);
 render::Snapshot take_snapshot(const Simulation& s, const Case& c, bool series, bool frame,

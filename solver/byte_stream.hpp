@@ -1,5 +1,7 @@
 // A flat byte string of plain values and double arrays: the payload of a
 // run checkpoint (checkpoint.hpp). The reader throws on a short string.
+// Both have value() / array() / vector() of the same names, so that one
+// function template can list a state for writing and for reading.
 #pragma once
 
 #include <cstdint>
@@ -22,6 +24,11 @@ class ByteWriter {
   }
   void put_vector(const std::vector<double>& v) { put_array(v.data(), v.size()); }
   const std::string& bytes() const { return out_; }
+
+  template <class T>
+  void value(const T& v) { put(v); }
+  void array(const double* a, std::size_t n) { put_array(a, n); }
+  void vector(const std::vector<double>& v) { put_vector(v); }
 
  private:
   std::string out_;
@@ -50,6 +57,11 @@ class ByteReader {
     take(v.data(), v.size() * sizeof(double));
   }
   bool at_end() const { return pos_ == in_.size(); }
+
+  template <class T>
+  void value(T& v) { v = get<T>(); }
+  void array(double* a, std::size_t n) { get_array(a, n); }
+  void vector(std::vector<double>& v) { get_vector(v); }
 
  private:
   void take(void* dst, std::size_t bytes) {

@@ -25,6 +25,16 @@ inline int y_face_of(const DiscShares& s, int q, int nx) {
   return (s.i0 + (q & 1)) + nx * (s.j0 + (q >> 1) + 1);
 }
 
+// sum_f w_if field_f over a disc's face shares: the gas velocity at the
+// particle in the coupled scheme (the transpose of its deposition).
+template <class Field, class FaceOf>
+inline double share_average(const DiscShares& s, const Field& field, FaceOf face_of, int nx) {
+  double sum = 0.0;
+  for (int q = 0; q < 4; ++q)
+    if (s.w[q] != 0.0) sum += s.w[q] * field[face_of(s, q, nx)];
+  return sum;
+}
+
 }  // namespace
 
 CouplingScheme coupling_scheme_from_name(const std::string& name) {
@@ -60,7 +70,7 @@ Coupling::Coupling(const Grid& g, double width, double height, const CouplingPar
       sum_k_y_(g) {
   if (params.local_porosity_interval < 1)
     throw std::invalid_argument("local_porosity_interval must be >= 1");
-  for (auto* v : {&drag_coefficient_, &ug_, &vg_, &dpdx_, &dpdy_}) v->reserve(n);
+  for (auto* v : {&drag_coefficient_, &particle_porosity_, &ug_, &vg_, &dpdx_, &dpdy_}) v->reserve(n);
   ux_shares_.reserve(n);
   vy_shares_.reserve(n);
 }
@@ -143,16 +153,15 @@ void Coupling::coupled_face_sources(const Particles& p, const GasSolver& gas) {
   ux_shares_.resize(n);
   vy_shares_.resize(n);
   drag_coefficient_.resize(n);
+  particle_porosity_.resize(n);
   parallel_for(static_cast<long>(n), [&](long begin, long end) {
     for (long i = begin; i < end; ++i) {
       const DiscShares sx = disc_shares(r, p.x[i], p.y[i], ux_axis_x_, ux_axis_y_);
       const DiscShares sy = disc_shares(r, p.x[i], p.y[i], vy_axis_x_, vy_axis_y_);
-      double ui = 0.0, vi = 0.0;
-      for (int q = 0; q < 4; ++q) {
-        if (sx.w[q] != 0.0) ui += sx.w[q] * u[x_face_of(sx, q, nx)];
-        if (sy.w[q] != 0.0) vi += sy.w[q] * v[y_face_of(sy, q, nx)];
-      }
+      const double ui = share_average(sx, u, x_face_of, nx);
+      const double vi = share_average(sy, v, y_face_of, nx);
       const double eps = interpolate_cells(g, grid_porosity_.porosity(), p.x[i], p.y[i]);
+      particle_porosity_[i] = eps;
       const double wx = ui - p.vx[i], wy = vi - p.vy[i];
       drag_coefficient_[i] = drag(eps, std::sqrt(wx * wx + wy * wy));
       ux_shares_[i] = sx;
@@ -256,14 +265,11 @@ void Coupling::coupled_drag(Particles& p, const GasSolver& gas) {
   const XFaceField& u = gas.u();
   const YFaceField& v = gas.v();
   for (std::size_t i = 0; i < p.size(); ++i) {
-    double ui = 0.0, vi = 0.0;
-    for (int q = 0; q < 4; ++q) {
-      if (ux_shares_[i].w[q] != 0.0) ui += ux_shares_[i].w[q] * u[x_face_of(ux_shares_[i], q, nx)];
-      if (vy_shares_[i].w[q] != 0.0) vi += vy_shares_[i].w[q] * v[y_face_of(vy_shares_[i], q, nx)];
-    }
+    const double ui = share_average(ux_shares_[i], u, x_face_of, nx);
+    const double vi = share_average(vy_shares_[i], v, y_face_of, nx);
     p.drag_x[i] = drag_coefficient_[i] * (ui - p.vx[i]);
     p.drag_y[i] = drag_coefficient_[i] * (vi - p.vy[i]);
-    p.local_porosity[i] = interpolate_cells(grid_, grid_porosity_.porosity(), p.x[i], p.y[i]);
+    p.local_porosity[i] = particle_porosity_[i];  // the porosity the drag saw
   }
   local_seconds_ = 0.0;
 }

@@ -119,6 +119,7 @@ class Coupling {
   BinAxis ux_axis_x_, ux_axis_y_, vy_axis_x_, vy_axis_y_;
   std::vector<DiscShares> ux_shares_, vy_shares_;
   std::vector<double> drag_coefficient_;  // K_i, kg/s
+  std::vector<double> particle_porosity_; // grid porosity at the particle, -
   XFaceField sum_k_x_;
   YFaceField sum_k_y_;
   // gas at the particles

@@ -50,8 +50,9 @@ void GridPorosity::compute(const Particles& p) {
   const double cell = grid_.cell_volume();
   for (std::size_t k = 0; k < solid_.size(); ++k) {
     const double a = solid_[k];
-    // in [0, 1] also when round-off leaves a cell with -1e-22 m^2 of disc
-    eps_2d_[k] = std::clamp(1.0 - a / cell, 0.0, 1.0);
+    // (the shares are >= 0, disc_overlap.cpp, so eps_2D <= 1; the floor at 0
+    // covers discs overlapping each other by more than the cell's void)
+    eps_2d_[k] = std::max(1.0 - a / cell, 0.0);
     // eq (11), floored at eps_min
     eps_[k] = std::max(porosity_3d_from_2d(eps_2d_[k]), porosity_min_);
     if (a > 0.0) {

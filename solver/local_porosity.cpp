@@ -50,7 +50,7 @@ LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_res
   inv_l_ = 1.0 / l;
   pair_factor_ = quintic_normalisation(l) * M_PI / 6.0 * p.diameter * p.diameter;
   start_.assign(static_cast<std::size_t>(ncx_) * ncy_ + 1, 0);
-  for (auto* v : {&xs_, &ys_, &solids_sum_}) v->reserve(n_reserve);
+  for (auto* v : {&xs_, &ys_, &solids_sum_, &total_}) v->reserve(n_reserve);
   for (auto& a : acc_) a.reserve(n_reserve);
   cell_of_.reserve(n_reserve);
   order_.reserve(n_reserve);
@@ -94,9 +94,10 @@ void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
 // The pairs whose first particle lies in the rows of one strip.
 void LocalPorosity::sum_strip(int strip) {
   std::vector<double>& acc = acc_[strip];
-  std::fill(acc.begin(), acc.end(), 0.0);
   const int row0 = strip_row_[strip], row1 = strip_row_[strip + 1];
   const int rows_above = static_cast<int>(reach_.size()) - 1;
+  // the particles this strip's pairs reach: its rows and the rows above
+  std::fill(acc.begin() + strip_begin(strip), acc.begin() + strip_end(strip), 0.0);
   long candidates = 0;
   for (int cy = row0; cy < row1; ++cy) {
     for (int cx = 0; cx < ncx_; ++cx) {
@@ -137,12 +138,12 @@ void LocalPorosity::finish(double* eps) {
   candidates_ = 0;
   for (long c : strip_candidates_) candidates_ += c;
   // the self term W(0) and eq (3) with the floor; the strips in a fixed order
-  const double self = quintic_shape(0.0);
   const std::size_t n = solids_sum_.size();
+  total_.assign(n, quintic_shape(0.0));
+  for (int strip = 0; strip < kStrips; ++strip)
+    for (int k = strip_begin(strip); k < strip_end(strip); ++k) total_[k] += acc_[strip][k];
   for (std::size_t k = 0; k < n; ++k) {
-    double sum = self;
-    for (const auto& a : acc_) sum += a[k];
-    const double s = pair_factor_ * sum;
+    const double s = pair_factor_ * total_[k];
     const int i = order_[k];
     solids_sum_[i] = s;
     eps[i] = std::max(1.0 - params_.lambda * s, params_.porosity_min);

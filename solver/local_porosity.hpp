@@ -28,6 +28,7 @@
 // allocation after the first call.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <vector>
@@ -65,6 +66,13 @@ class LocalPorosity {
  private:
   void bin(const double* x, const double* y, std::size_t n);
   void sum_strip(int strip);
+  // Sorted indices a strip's pairs touch: its own rows and the rows above
+  // within the support.
+  int strip_begin(int strip) const { return start_[ncx_ * strip_row_[strip]]; }
+  int strip_end(int strip) const {
+    const int rows_above = static_cast<int>(reach_.size()) - 1;
+    return start_[ncx_ * std::min(strip_row_[strip + 1] + rows_above, ncy_)];
+  }
 
   LocalPorosityParameters params_;
   static constexpr double kColumnWidth = 1.5, kRowHeight = 1.5;  // l
@@ -77,6 +85,7 @@ class LocalPorosity {
   std::vector<double> xs_, ys_;    // positions in cell order
   std::vector<double> acc_[kStrips];  // per-strip sums of shape(q_ij), cell order
   std::vector<double> solids_sum_;
+  std::vector<double> total_;         // the strips' sums added, cell order
   int strip_row_[kStrips + 1] = {};   // strip s: rows strip_row_[s] .. strip_row_[s+1]-1
   std::atomic<int> next_strip_{0};
   long candidates_ = 0;

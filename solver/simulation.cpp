@@ -188,6 +188,32 @@ void Simulation::check_guards() const {
   }
 }
 
+namespace {
+
+// The gas state in the payload, the same list for writing (ByteWriter) and
+// reading (ByteReader).
+template <class Stream, class State>
+void transfer_gas_state(Stream& io, State& s) {
+  const auto field = [&](auto& f) { io.array(f.data(), f.size()); };
+  field(s.u);
+  field(s.u_old);
+  field(s.v);
+  field(s.v_old);
+  field(s.p);
+  field(s.p_old);
+  field(s.eps_old);
+  io.value(s.dt_old);
+  io.value(s.steps);
+  io.value(s.steps_since_reset);
+  io.value(s.pressure_mean);
+  io.vector(s.pressure.diag);
+  io.vector(s.pressure.off);
+  io.vector(s.pressure.coupling);
+  io.value(s.pressure.stale);
+}
+
+}  // namespace
+
 // The payload after the particle state: the grid, the step count, the
 // porosity of the last step, the local porosity and drag, the gas state.
 void Simulation::save(const std::string& path) const {
@@ -197,22 +223,8 @@ void Simulation::save(const std::string& path) const {
   w.put(static_cast<std::int64_t>(steps_));
   w.put_array(eps_previous_.data(), eps_previous_.size());
   for (const auto* a : particles_.coupling_arrays()) w.put_vector(*a);
-  const GasSolver::State s = gas_.state();
-  w.put_array(s.u.data(), s.u.size());
-  w.put_array(s.u_old.data(), s.u_old.size());
-  w.put_array(s.v.data(), s.v.size());
-  w.put_array(s.v_old.data(), s.v_old.size());
-  w.put_array(s.p.data(), s.p.size());
-  w.put_array(s.p_old.data(), s.p_old.size());
-  w.put_array(s.eps_old.data(), s.eps_old.size());
-  w.put(s.dt_old);
-  w.put(static_cast<std::int64_t>(s.steps));
-  w.put(static_cast<std::int64_t>(s.steps_since_reset));
-  w.put(s.pressure_mean);
-  w.put_vector(s.pressure.diag);
-  w.put_vector(s.pressure.off);
-  w.put_vector(s.pressure.coupling);
-  w.put(static_cast<std::uint8_t>(s.pressure.stale));
+  GasSolver::State s = gas_.state();
+  transfer_gas_state(w, s);
   write_checkpoint(path, case_, particles_, dem_, {time(), dem_.step_count()}, w.bytes());
 }
 
@@ -236,24 +248,9 @@ void Simulation::load(const std::string& path) {
     if (a->size() != particles_.size()) throw std::runtime_error("checkpoint payload: bad size");
   }
   GasSolver::State s = gas_.state();
-  r.get_array(s.u.data(), s.u.size());
-  r.get_array(s.u_old.data(), s.u_old.size());
-  r.get_array(s.v.data(), s.v.size());
-  r.get_array(s.v_old.data(), s.v_old.size());
-  r.get_array(s.p.data(), s.p.size());
-  r.get_array(s.p_old.data(), s.p_old.size());
-  r.get_array(s.eps_old.data(), s.eps_old.size());
-  s.dt_old = r.get<double>();
-  s.steps = r.get<std::int64_t>();
-  s.steps_since_reset = r.get<std::int64_t>();
-  s.pressure_mean = r.get<double>();
-  r.get_vector(s.pressure.diag);
-  r.get_vector(s.pressure.off);
-  r.get_vector(s.pressure.coupling);
-  s.pressure.stale = r.get<std::uint8_t>() != 0;
+  transfer_gas_state(r, s);
   if (!r.at_end()) throw std::runtime_error("checkpoint " + path + ": trailing payload bytes");
-  gas_.restore(s);
-  // the gas sources are recomputed by the next step from this state
+  gas_.restore(s);  // the gas sources are recomputed by the next step from this state
 }
 
 }  // namespace bubblebed
