@@ -12,6 +12,16 @@ option(BUBBLEBED_NATIVE "Compile with -march=native (not portable across CI mach
 if(BUBBLEBED_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The sanitizer build (scripts/sanitize.sh): AddressSanitizer and
+# UndefinedBehaviorSanitizer, float-to-int conversions out of range
+# included, every finding fatal.
+option(BUBBLEBED_SANITIZE "Build with -fsanitize=address,undefined,float-cast-overflow" OFF)
+if(BUBBLEBED_SANITIZE)
+  set(BUBBLEBED_SANITIZE_FLAGS -fsanitize=address,undefined,float-cast-overflow
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_compile_options(${BUBBLEBED_SANITIZE_FLAGS})
+  add_link_options(${BUBBLEBED_SANITIZE_FLAGS})
+endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt without the errno branch (bubblebed never reads errno), and no
 # floating-point traps (never enabled), so that loops with max/select
@@ -47,4 +57,20 @@ include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+# The sanitizer build's run-time options and suppressions, in every executable.
+if(BUBBLEBED_SANITIZE)
+  foreach(dir app bench tests tests/render)
+    if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${dir})
+      continue()
+    endif()
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t ${targets})
+      get_target_property(type ${t} TYPE)
+      if(type STREQUAL "EXECUTABLE")
+        target_sources(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizer_defaults.cpp)
+      endif()
+    endforeach()
+  endforeach()
 endif()

@@ -94,7 +94,9 @@ void copy_fields(const Simulation& s, const Case& c, bool series, const FrameNee
 }  // namespace
 
 long steps_per_interval(double interval, double dt) {
-  return interval > 0.0 ? std::max(1L, std::lround(interval / dt)) : 0;
+  // an interval of more than 1e15 steps (beyond any run, Case::validate())
+  // is 1e15: the conversion stays defined
+  return interval > 0.0 ? std::max(1L, std::lround(std::min(interval / dt, 1e15))) : 0;
 }
 
 OutputPlan output_plan(const Case& c) {

@@ -21,7 +21,8 @@ constexpr double kViridis[kSamples][3] = {
 }  // namespace
 
 void viridis(double t, double rgb[3]) {
-  const double s = std::clamp(t, 0.0, 1.0) * (kSamples - 1);
+  // (NaN, which std::clamp passes through, is drawn as 0)
+  const double s = (std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0)) * (kSamples - 1);
   const int k = std::min(static_cast<int>(s), kSamples - 2);
   const double w = s - k;
   for (int c = 0; c < 3; ++c) rgb[c] = (1.0 - w) * kViridis[k][c] + w * kViridis[k + 1][c];

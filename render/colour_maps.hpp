@@ -12,7 +12,7 @@ class vtkLookupTable;
 
 namespace bubblebed::render {
 
-// RGB in [0, 1] of viridis at t in [0, 1] (clamped).
+// RGB in [0, 1] of viridis at t in [0, 1] (clamped; NaN gives the colour of 0).
 void viridis(double t, double rgb[3]);
 
 // A 256-colour VTK lookup table of viridis over [lo, hi].

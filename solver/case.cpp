@@ -41,6 +41,14 @@ void require_non_negative(const char* name, double v, const char* unit) {
   if (!(v >= 0.0) || !std::isfinite(v)) out_of_range(name, v, ">= 0", unit);
 }
 
+// DEM substeps per CFD step: far above any useful ratio (the default is 3;
+// a time-step study at dem_dt = 1e-8 s with the default cfd_dt takes 5000).
+constexpr double kMaxDemSubsteps = 10000;
+
+// CFD steps of a run: 1e10 steps of 1 ms each are 300 years of wall time,
+// and the step count stays exact in a double.
+constexpr double kMaxRunSteps = 1e10;
+
 // Random insertion cannot place discs above about the random-sequential-
 // adsorption jamming area fraction (0.547); we allow up to this fraction of
 // the whole bed.
@@ -62,6 +70,13 @@ void check_particles_fit(const Case& c) {
 }
 
 void check_dem_step(const Case& c) {
+  // before derive(): the substep count must be a sane int
+  if (!(c.cfd_dt / c.dem_dt <= kMaxDemSubsteps)) {
+    std::ostringstream range;
+    range << ">= cfd_dt / " << kMaxDemSubsteps << " = " << c.cfd_dt / kMaxDemSubsteps
+          << " (at most " << kMaxDemSubsteps << " DEM substeps per CFD step)";
+    out_of_range("dem_dt", c.dem_dt, range.str().c_str(), "s");
+  }
   const Derived d = derive(c);
   const double tc = std::min(d.contact_time_pair, d.contact_time_wall);
   if (c.dem_dt > tc / 10.0) {
@@ -168,11 +183,25 @@ void Case::validate() const {
   if (coupling != "decoupled" && coupling != "coupled")
     throw CaseError("coupling = \"" + coupling + "\" is not a scheme: must be decoupled or coupled");
   require_positive("kernel_length", kernel_length, "d_p");
+  // the kernel's support 3 l at least the contact distance 1.5 d_p (below
+  // it the sum is a particle's own disc, not a porosity) and at most the
+  // bed height (above it every particle sees the whole bed)
+  if (!(kernel_length >= 0.5 && 3.0 * kernel_length * particle_diameter <= domain_height)) {
+    std::ostringstream range;
+    range << "in [0.5, domain_height / (3 particle_diameter)] = [0.5, "
+          << domain_height / (3.0 * particle_diameter) << "]";
+    out_of_range("kernel_length", kernel_length, range.str().c_str(), "d_p");
+  }
   require_positive("kernel_lambda", kernel_lambda, "-");
   require_in_open("porosity_min", porosity_min, 0.0, 1.0, "-");
   if (local_porosity_interval < 1)
     out_of_range("local_porosity_interval", local_porosity_interval, ">= 1", "-");
   require_positive("end_time", end_time, "s");
+  if (!(end_time / cfd_dt <= kMaxRunSteps)) {
+    std::ostringstream range;
+    range << "<= " << kMaxRunSteps << " cfd_dt = " << kMaxRunSteps * cfd_dt;
+    out_of_range("end_time", end_time, range.str().c_str(), "s");
+  }
   if (run_dir.empty()) throw CaseError("run_dir is empty: must be a directory path");
   if (!(diagnostics_interval >= cfd_dt) || !std::isfinite(diagnostics_interval))
     out_of_range("diagnostics_interval", diagnostics_interval, ">= cfd_dt", "s");

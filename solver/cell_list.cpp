@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bin_index.hpp"
+
 namespace bubblebed {
 
 CellList::CellList(double width, double height, double min_cell_size) {
@@ -14,8 +16,8 @@ CellList::CellList(double width, double height, double min_cell_size) {
 }
 
 int CellList::cell_of(double x, double y) const {
-  const int i = std::clamp(static_cast<int>(std::floor(x * inv_cell_x_)), 0, nx_ - 1);
-  const int j = std::clamp(static_cast<int>(std::floor(y * inv_cell_y_)), 0, ny_ - 1);
+  const int i = clamped_floor(x * inv_cell_x_, 0, nx_ - 1);
+  const int j = clamped_floor(y * inv_cell_y_, 0, ny_ - 1);
   return j * nx_ + i;
 }
 

@@ -1,5 +1,6 @@
 #include "derived.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bubblebed {
@@ -19,8 +20,10 @@ Derived derive(const Case& c) {
                                c.friction);
   d.contact_time_pair = contact_time(c.spring_stiffness, d.pair.eta_n, m_pair);
   d.contact_time_wall = contact_time(c.spring_stiffness, d.wall.eta_n, m_wall);
-  d.dem_substeps = static_cast<int>(std::ceil(c.cfd_dt / c.dem_dt - 1e-12));
-  if (d.dem_substeps < 1) d.dem_substeps = 1;
+  // (Case::validate() bounds the ratio; the clamp keeps the conversion
+  // defined for a case that was not validated)
+  const double substeps = std::ceil(c.cfd_dt / c.dem_dt - 1e-12);
+  d.dem_substeps = substeps >= 1.0 ? static_cast<int>(std::min(substeps, 1e9)) : 1;
   d.dem_substep = c.cfd_dt / d.dem_substeps;
   return d;
 }

@@ -34,8 +34,10 @@ struct BinAxis {
 
 // A disc's share of up to 2 x 2 bins of a 2D binning (bins of size >= the
 // diameter): bins (i0 + a, j0 + b), a, b in {0, 1}, with fractions w[a + 2b]
-// of the disc area, summing to 1. Where the disc crosses no bin line in x,
-// w[1] = w[3] = 0 (and i0 + 1 may not exist); likewise in y.
+// of the disc area, summing to 1. A bin the disc does not reach has a share
+// of exactly 0: where the disc crosses no bin line in x, w[1] = w[3] = 0
+// (and i0 + 1 may not exist); likewise in y. Every bin with a share > 0
+// exists, for any centre (outside the domain, infinite or NaN included).
 struct DiscShares {
   int i0, j0;
   std::array<double, 4> w;

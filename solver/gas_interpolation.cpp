@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bin_index.hpp"
+
 namespace bubblebed {
 namespace {
 
@@ -13,7 +15,7 @@ struct Interval {
   double w;
 };
 inline Interval locate(double s, int first, int last) {
-  const int k = std::clamp(static_cast<int>(std::floor(s)), first, last - 1);
+  const int k = clamped_floor(s, first, last - 1);
   return {k, std::clamp(s - k, 0.0, 1.0)};
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bin_index.hpp"
 #include "kernel.hpp"
 
 namespace bubblebed {
@@ -64,8 +65,8 @@ void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
   ys_.resize(n);
   std::fill(start_.begin(), start_.end(), 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const int cx = std::clamp(static_cast<int>(std::floor(x[i] / cell_x_)), 0, ncx_ - 1);
-    const int cy = std::clamp(static_cast<int>(std::floor(y[i] / cell_y_)), 0, ncy_ - 1);
+    const int cx = clamped_floor(x[i] / cell_x_, 0, ncx_ - 1);
+    const int cy = clamped_floor(y[i] / cell_y_, 0, ncy_ - 1);
     cell_of_[i] = cx + ncx_ * cy;
     ++start_[cell_of_[i] + 1];
   }

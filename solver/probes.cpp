@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bin_index.hpp"
+
 namespace bubblebed {
 namespace {
 
 // Rows j, j+1 and the weight of j+1 for height y (row centres (j+1/2) dy).
 void row_pair(const Grid& g, double y, int& j, double& w) {
   const double s = y / g.dy - 0.5;
-  j = std::clamp(static_cast<int>(std::floor(s)), 0, g.ny - 2);
+  j = clamped_floor(s, 0, g.ny - 2);
   w = std::clamp(s - j, 0.0, 1.0);
 }
 

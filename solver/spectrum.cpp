@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <stdexcept>
+#include <string>
 
 #include <unsupported/Eigen/FFT>
 
@@ -14,6 +15,9 @@ namespace {
 // Padding of the spectrum searched for the peak: at least 8 N points, so
 // that the parabola spans 1/4 of the main lobe.
 constexpr std::size_t kPeakPadFactor = 8;
+// Samples a resampling may make (1e8 doubles: 800 MB): more means a time
+// column gone wrong, not a run.
+constexpr double kMaxResampledSamples = 1e8;
 
 // Linear interpolation of s at t, t inside [first t, last t].
 double interpolate(const Series& s, double t) {
@@ -145,7 +149,11 @@ UniformSeries resample_uniform(const Series& s, double step_s) {
   u.step_s = step_s;
   const double duration = s.t_s.back() - s.t_s.front();
   // 1e-9 absorbs round-off in duration/step for windows of whole steps.
-  const std::size_t n = static_cast<std::size_t>(std::floor(duration / step_s + 1e-9)) + 1;
+  const double samples = std::floor(duration / step_s + 1e-9) + 1.0;
+  if (!(samples <= kMaxResampledSamples))
+    throw std::invalid_argument("resample: the series spans " + std::to_string(duration) +
+                                " s, more than 1e8 steps of " + std::to_string(step_s) + " s");
+  const std::size_t n = static_cast<std::size_t>(samples);
   u.value.reserve(n);
   std::size_t j = 0;   // segment [t_j, t_(j+1)] holding the sample
   for (std::size_t i = 0; i < n; ++i) {

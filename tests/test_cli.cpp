@@ -57,6 +57,19 @@ TEST(CliErrors, RestitutionOutsideZeroOneAndNegativeFriction) {
   expect_error({"pack", "--friction", "-0.1"}, {"friction = -0.1", ">= 0"});
 }
 
+// Values whose step counts or kernel cells would not fit an int (UBSan's
+// float-cast-overflow found the substep count: issue 9).
+TEST(CliErrors, StepCountsAndKernelCellsOutOfRange) {
+  expect_error({"pack", "--cfd_dt", "1e-3", "--dem_dt", "1e-300"},
+               {"dem_dt = 1e-300", ">= cfd_dt / 10000 = 1e-07", "at most 10000 DEM substeps"});
+  expect_error({"run", "--end_time", "1e300"}, {"end_time = 1e+300", "<= 1e+10 cfd_dt = 500000"});
+  // the kernel support 3 l between the contact distance 1.5 d_p and H
+  // = 0.5 m: l in [0.5, 0.5 / (3 x 1.545e-3)] = [0.5, 107.875] d_p
+  expect_error({"run", "--kernel_length", "1e-300"}, {"kernel_length = 1e-300", "[0.5, 107.875]"});
+  expect_error({"run", "--kernel_length", "0.4"}, {"kernel_length = 0.4", "[0.5, 107.875]"});
+  expect_error({"run", "--kernel_length", "108"}, {"kernel_length = 108", "[0.5, 107.875]"});
+}
+
 TEST(CliErrors, MoreParticlesThanFit) {
   expect_error({"pack", "--particle_count", "50000"},
                {"particle_count = 50000", "at most 11759 particles", "0.09 m x 0.5 m"});

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "bed_height.hpp"
 #include "probes.hpp"
@@ -125,4 +127,62 @@ TEST(Coupling, RestartContinuesBitForBitAndThreadsDoNotMatter) {
       ASSERT_EQ(a.gas().p()[k], b.gas().p()[k]) << scheme << " cell " << k;
   }
   omp_set_num_threads(omp_get_num_procs());
+}
+
+// Discs in every cell of the gas grid, the top row and the right column
+// included, crossing no cell line, one or two (the corner inside and
+// outside the disc), through every consumer of the disc shares: the grid
+// porosity, the coupled scheme's face shares and its gas velocity at the
+// particle, the gas interpolation, the probes. The solid area is
+// conserved and the coupled exchange balances; under AddressSanitizer
+// (scripts/sanitize.sh) any index outside the fields stops the test (a
+// share deposited into the row above the grid: issue 9).
+TEST(Coupling, DiscsInEveryCellStayInTheFieldsOfEveryConsumer) {
+  const Case c;
+  const Grid g(c.grid_nx, c.grid_ny, c.domain_width, c.domain_height);
+  const double r = 0.5 * c.particle_diameter;
+  Particles p;
+  std::vector<double> xs, ys;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const double x0 = i * g.dx, y0 = j * g.dy, x1 = x0 + g.dx, y1 = y0 + g.dy;
+      const double px[] = {0.5 * (x0 + x1), x0 + 0.5 * r, x1 - 0.8 * r, x0 + 0.5 * r, x1 - 0.3 * r};
+      const double py[] = {0.5 * (y0 + y1), 0.5 * (y0 + y1), y1 - 0.8 * r, y0 + 0.5 * r, y1 - 0.3 * r};
+      for (int k = 0; k < 5; ++k) {
+        xs.push_back(std::clamp(px[k], r, c.domain_width - r));
+        ys.push_back(std::clamp(py[k], r, c.domain_height - r));
+      }
+    }
+  p.resize(xs.size());
+  p.x = xs;
+  p.y = ys;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.vx[i] = 0.1 * std::sin(static_cast<double>(i));
+    p.vy[i] = 0.2 * std::cos(static_cast<double>(i));
+  }
+  for (const char* scheme : {"decoupled", "coupled"}) {
+    Case s = c;
+    s.coupling = scheme;
+    GasSolver gas(g, gas_parameters(s));
+    gas.set_hydrostatic_pressure();
+    Coupling coupling(g, s.domain_width, s.domain_height, coupling_parameters(s), p.size());
+    coupling.update_gas_sources(p, gas);
+    const GasStepReport rep =
+        gas.step({coupling.porosity(), coupling.porosity(), coupling.beta_x(), coupling.beta_y(),
+                  coupling.particle_u(), coupling.particle_v(), s.cfd_dt});
+    EXPECT_TRUE(rep.converged) << scheme;
+    coupling.update_gas_sources(p, gas);
+    coupling.update_particle_forces(p, gas, 1);
+    double solid = 0.0;
+    for (int k = 0; k < g.cell_count(); ++k) solid += coupling.grid_porosity().solid_area()[k];
+    EXPECT_NEAR(solid / (p.size() * M_PI * r * r), 1.0, 1e-12) << scheme;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      ASSERT_TRUE(std::isfinite(p.fx_ext[i] + p.fy_ext[i])) << scheme << " particle " << i;
+    const MomentumExchange& e = coupling.exchange();
+    if (s.coupling == "coupled") {
+      EXPECT_LT(std::abs(e.imbalance_y()), 1e-12 * std::abs(e.particle_drag_y)) << scheme;
+    }
+    const LineAverage top = line_average(g, coupling.porosity(), gas.p(), s.domain_height - r);
+    EXPECT_TRUE(std::isfinite(top.solids_fraction + top.pressure)) << scheme;
+  }
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "disc_overlap.hpp"
 
@@ -88,4 +89,113 @@ TEST(DiscOverlap, SharesOverAllCellsSumToTheDiscOnEdgesAndCorners) {
       }
     EXPECT_NEAR(total / (M_PI * r * r), 1.0, 1e-9) << "case " << k;
   }
+}
+
+namespace {
+
+// Distance from (cx, cy) to bin k of an axis (the end bins extend to
+// infinity), along that axis.
+double distance_to_bin(double c, const BinAxis& a, int k) {
+  const double lo = k == 0 ? -INFINITY : a.origin + k * a.spacing;
+  const double hi = k == a.count - 1 ? INFINITY : a.origin + (k + 1) * a.spacing;
+  return c < lo ? lo - c : c > hi ? c - hi : 0.0;
+}
+
+// Checks the shares of a disc: every bin with a share exists; a bin has a
+// share of exactly 0 if and only if the disc does not reach it; each share
+// is the exact overlap of the disc with its bin; they sum to 1.
+void check_shares(double r, double cx, double cy, const BinAxis& ax, const BinAxis& ay,
+                  const char* what) {
+  const DiscShares s = disc_shares(r, cx, cy, ax, ay);
+  double sum = 0.0;
+  for (int q = 0; q < 4; ++q) {
+    const int i = s.i0 + (q & 1), j = s.j0 + (q >> 1);
+    const bool exists = i >= 0 && i < ax.count && j >= 0 && j < ay.count;
+    if (!exists) {
+      ASSERT_EQ(s.w[q], 0.0) << what << ": share " << q << " of bin (" << i << ", " << j
+                             << ") outside the binning, centre (" << cx << ", " << cy << ")";
+      continue;
+    }
+    const double dx = distance_to_bin(cx, ax, i), dy = distance_to_bin(cy, ay, j);
+    const bool reached = dx * dx + dy * dy < r * r;
+    if (!reached) {
+      ASSERT_EQ(s.w[q], 0.0) << what << ": bin (" << i << ", " << j << ") not reached, centre ("
+                             << cx << ", " << cy << ")";
+    }
+    const double x0 = i == 0 ? -1.0 : ax.origin + i * ax.spacing;
+    const double x1 = i == ax.count - 1 ? 1.0 : ax.origin + (i + 1) * ax.spacing;
+    const double y0 = j == 0 ? -1.0 : ay.origin + j * ay.spacing;
+    const double y1 = j == ay.count - 1 ? 1.0 : ay.origin + (j + 1) * ay.spacing;
+    const double exact = disc_rectangle_overlap(r, cx, cy, x0, x1, y0, y1) / (M_PI * r * r);
+    ASSERT_NEAR(s.w[q], exact, 1e-12) << what << ": bin (" << i << ", " << j << ")";
+    sum += s.w[q];
+  }
+  ASSERT_NEAR(sum, 1.0, 1e-12) << what << ": centre (" << cx << ", " << cy << ")";
+}
+
+}  // namespace
+
+// The regression of a heap overflow at U = 2 m/s: a disc in the top row
+// crossing a vertical cell line only got a share of 5.55e-17 (the residue
+// of 1 - left - below + both) of the row above the grid, which grid
+// porosity deposited there. Discs in every cell of the gas grid and of the
+// coupled scheme's face control volumes, crossing no line, one, or two
+// (the corner inside the disc and outside it).
+TEST(DiscOverlap, SharesOfEveryCellStayInTheGridAndAreZeroWhereTheDiscDoesNotReach) {
+  const double d = 1.545e-3, r = 0.5 * d, W = 0.09, H = 0.5;
+  const int nx = 20, ny = 108;
+  const double dx = W / nx, dy = H / ny;
+  struct Binning {
+    const char* what;
+    BinAxis x, y;
+  };
+  const Binning binnings[] = {{"cells", {0.0, dx, nx}, {0.0, dy, ny}},
+                              {"x-face volumes", {0.5 * dx, dx, nx - 1}, {0.0, dy, ny}},
+                              {"y-face volumes", {0.0, dx, nx}, {0.5 * dy, dy, ny}}};
+  // offsets within a bin, in r from its lower edge or from its upper edge:
+  // the centre of the bin, a line crossed in x, in y, both with the corner
+  // inside (0.5, 0.5) and outside (0.8, 0.8) the disc, and the particle
+  // position of the original report (x = 0.0045283 m, top row)
+  const double near[] = {0.5, 0.8, 0.999};
+  long discs = 0;
+  for (const Binning& b : binnings)
+    for (int j = 0; j < b.y.count; ++j)
+      for (int i = 0; i < b.x.count; ++i) {
+        const double x_lo = b.x.origin + i * b.x.spacing, y_lo = b.y.origin + j * b.y.spacing;
+        const double x_hi = x_lo + b.x.spacing, y_hi = y_lo + b.y.spacing;
+        std::vector<double> xs = {0.5 * (x_lo + x_hi)}, ys = {0.5 * (y_lo + y_hi)};
+        for (double f : near) {
+          xs.insert(xs.end(), {x_lo + f * r, x_hi - f * r});
+          ys.insert(ys.end(), {y_lo + f * r, y_hi - f * r});
+        }
+        for (double cx : xs)
+          for (double cy : ys) {
+            if (cx < r || cx > W - r || cy < r || cy > H - r) continue;  // inside the walls
+            check_shares(r, cx, cy, b.x, b.y, b.what);
+            ++discs;
+          }
+      }
+  check_shares(r, 0.0045283, 0.4983029, binnings[0].x, binnings[0].y, "the reported particle");
+  std::printf("  %ld discs in every bin of 3 binnings: shares exact, zero where not reached\n",
+              discs);
+}
+
+// A particle the guards are about to stop may sit outside the domain, or
+// at an infinite or NaN position: its bins still exist (and the float-to-
+// int conversion is defined: UBSan float-cast-overflow).
+TEST(DiscOverlap, SharesOfADiscOutsideTheDomainOrAtNaNStayInTheGrid) {
+  const double r = 0.7725e-3;
+  const BinAxis ax{0.0, 4.5e-3, 20}, ay{0.0, 0.5 / 108, 108};
+  const double positions[] = {-1.0, -1e300, 0.5 + 1e-4, 1e300, INFINITY, -INFINITY, NAN};
+  for (double cx : positions)
+    for (double cy : positions) {
+      const DiscShares s = disc_shares(r, cx, cy, ax, ay);
+      for (int q = 0; q < 4; ++q) {
+        if (s.w[q] == 0.0) continue;
+        EXPECT_GE(s.i0 + (q & 1), 0);
+        EXPECT_LT(s.i0 + (q & 1), ax.count) << cx << ", " << cy;
+        EXPECT_GE(s.j0 + (q >> 1), 0);
+        EXPECT_LT(s.j0 + (q >> 1), ay.count) << cx << ", " << cy;
+      }
+    }
 }

@@ -1,13 +1,15 @@
 // The DEM and gas step loops do not allocate: after a warm-up (buffers at their
 // high-water mark), many steps with rebuilds and sorts make no call to
 // malloc, with one thread and with two. Counted by interposing malloc and
-// friends (glibc), which catches operator new and libgomp alike.
+// friends (glibc), which catches operator new and libgomp alike; under
+// AddressSanitizer by its allocation hook.
 #include <gtest/gtest.h>
 
 #include <omp.h>
 
 #include <atomic>
 #include <cstddef>
+#include <vector>
 
 #include <cmath>
 
@@ -15,15 +17,23 @@
 #include "gas_solver.hpp"
 #include "packing.hpp"
 
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+// Under AddressSanitizer (scripts/sanitize.sh), which owns malloc: it calls
+// this hook (a weak symbol of its runtime) on every allocation of the
+// process, as the interposition below sees them in a plain build.
+extern "C" void __sanitizer_malloc_hook(const volatile void*, std::size_t) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+#else
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
 void* __libc_realloc(void*, std::size_t);
 void* __libc_memalign(std::size_t, std::size_t);
-}
-
-namespace {
-std::atomic<long> g_allocations{0};
 }
 
 extern "C" void* malloc(std::size_t n) {
@@ -42,6 +52,7 @@ extern "C" void* memalign(std::size_t a, std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
   return __libc_memalign(a, n);
 }
+#endif
 
 using namespace bubblebed;
 
@@ -66,6 +77,15 @@ long allocations_in_steps(int threads) {
 }
 
 }  // namespace
+
+// The counter itself: an allocation is seen (else the tests below could not fail).
+TEST(NoAllocation, TheCounterSeesAnAllocation) {
+  const long before = g_allocations.load();
+  std::vector<double>* volatile v = new std::vector<double>(1000, 1.0);
+  const long made = g_allocations.load() - before;
+  delete v;
+  EXPECT_GE(made, 2);  // the vector object and its storage
+}
 
 TEST(NoAllocation, DemStepLoopOneThread) { EXPECT_EQ(allocations_in_steps(1), 0); }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <stdexcept>
 
 #include "random.hpp"
 #include "spectrum.hpp"
@@ -147,6 +148,13 @@ TEST(Spectrum, ResamplingIsExactForLinearSignals) {
   ASSERT_EQ(u.value.size(), 21u);
   for (std::size_t i = 0; i < u.value.size(); ++i)
     EXPECT_NEAR(u.value[i], 1.0 + 2.0 * (0.01 * static_cast<double>(i)), 1e-12);
+}
+
+// A time column gone wrong (a span of 1e300 s in 1 ms steps) is an error,
+// not a 1e303-sample allocation or an undefined conversion (issue 9).
+TEST(Spectrum, ResamplingRefusesAnAbsurdSpan) {
+  const Series s{{0.0, 0.001, 1e300}, {1.0, 1.0, 1.0}};
+  EXPECT_THROW(resample_uniform(s, 0.001), std::invalid_argument);
 }
 
 TEST(Spectrum, ParsevalNormalisation) {

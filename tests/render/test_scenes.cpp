@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "colour_maps.hpp"
 #include "png_file.hpp"
 #include "render_test_support.hpp"
 #include "scenes.hpp"
@@ -178,4 +179,19 @@ TEST(Scenes, RendersTheSameFrameOnAWorkerThread) {
   // And the main thread's renderer still works after the worker's context is gone.
   main_renderer.render(&frame, nullptr);
   EXPECT_TRUE(worker_rgb == main_renderer.rgb());
+}
+
+// The colour of a NaN (a particle the guards are about to stop) is that of
+// 0, with no undefined float-to-int conversion (UBSan: issue 9); the ends
+// are matplotlib's.
+TEST(Scenes, ViridisEndsAreMatplotlibsAndNaNIsTheLowEnd) {
+  double lo[3], nan[3], hi[3];
+  viridis(-3.0, lo);
+  viridis(NAN, nan);
+  viridis(7.0, hi);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(nan[c], lo[c]);
+    EXPECT_NEAR(255.0 * lo[c], kViridis0[c], 0.5);
+    EXPECT_NEAR(255.0 * hi[c], kViridis1[c], 0.5);
+  }
 }

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The sanitizer stage (CI runs it after the test suite): bubblebed built
+# with AddressSanitizer and UndefinedBehaviorSanitizer (float-to-int
+# conversions out of range included, -fno-sanitize-recover: the first
+# finding stops the process) in RelWithDebInfo into build-sanitize/ (or
+# $SANITIZE_BUILD_DIR). Runs
+#   1. the test suite, but for the two fluidization curves: studies of
+#      150 s each in Release (15 min or more under the sanitizers) whose
+#      code, the whole run loop of both schemes, the other tests and step 2
+#      cover;
+#   2. the default bed packed and fluidized for 0.3 s at U = 2 m/s (the
+#      heap overflow of issue 9 came from particles thrown into the top
+#      row of cells), which must end with exit code 0 or 3 (a stability
+#      guard, naming what it stopped on), never a sanitizer report.
+# Options and suppressions: tests/sanitizer_defaults.cpp (OSMesa's leaks).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
+"$root/scripts/install-deps.sh"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUBBLEBED_SANITIZE=ON
+cmake --build "$build" -j "$(nproc)"
+(cd "$build" && ctest --output-on-failure -j 1 --timeout 900 -E '^Fluidization\.')
+
+app="$build/app/bubblebed"
+out="$build/sanitize_run"
+rm -rf "$out"
+mkdir -p "$out"
+set +e
+"$app" run --pack_file "$out/packed.bbck" --run_dir "$out/run" --end_time 0.3 \
+  --inlet_velocity 2.0 --output_interval 0.1 --frame_interval 0.1 > "$out/run.log" 2>&1
+code=$?
+set -e
+tail -n 3 "$out/run.log"
+case "$code" in
+  0) echo "sanitize: the 0.3 s run at U = 2 m/s finished, no sanitizer finding" ;;
+  3) grep -q "error: run stopped: " "$out/run.log"
+     echo "sanitize: the 0.3 s run at U = 2 m/s was stopped by a guard (exit 3), no sanitizer finding" ;;
+  *) echo "sanitize: the 0.3 s run at U = 2 m/s exited with $code (a sanitizer finding?): $out/run.log"
+     exit 1 ;;
+esac
