@@ -49,6 +49,7 @@ find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(PNG REQUIRED)
 
 add_subdirectory(solver)
+add_subdirectory(analysis)
 add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(bench)
@@ -61,7 +62,7 @@ endif()
 
 # The sanitizer build's run-time options and suppressions, in every executable.
 if(BUBBLEBED_SANITIZE)
-  foreach(dir app bench tests tests/render)
+  foreach(dir app bench tests tests/app tests/render)
     if(NOT EXISTS ${PROJECT_SOURCE_DIR}/${dir})
       continue()
     endif()

@@ -3,14 +3,7 @@
 set(BUBBLEBED_DEFAULT_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/vanwachem2001.toml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BUBBLEBED_DEFAULT_CASE_FILE})
 file(READ ${BUBBLEBED_DEFAULT_CASE_FILE} BUBBLEBED_DEFAULT_CASE)
-configure_file(default_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_case.hpp @ONLY)
-# The experiment's data (cases/reference/vanwachem2001), embedded for `analyze`.
-foreach(name height relative_pressure solids_fraction)
-  set(reference_file ${PROJECT_SOURCE_DIR}/cases/reference/vanwachem2001/${name}.csv)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${reference_file})
-  file(READ ${reference_file} BUBBLEBED_REFERENCE_${name})
-endforeach()
-configure_file(reference_data.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/reference_data.hpp @ONLY)
+configure_file(default_case.hpp.in ${PROJECT_BINARY_DIR}/generated/app/default_case.hpp @ONLY)
 
 add_library(bubblebed_cli STATIC
   analyze_command.cpp
@@ -22,9 +15,10 @@ add_library(bubblebed_cli STATIC
   run_command.cpp
   run_snapshot.cpp
 )
-target_include_directories(bubblebed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                                         PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(bubblebed_cli PUBLIC bubblebed_solver bubblebed_render CLI11::CLI11)
+# generated headers ("app/default_case.hpp") from the build tree
+target_include_directories(bubblebed_cli PUBLIC ${PROJECT_SOURCE_DIR}
+                                         PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(bubblebed_cli PUBLIC bubblebed_solver bubblebed_analysis bubblebed_render CLI11::CLI11)
 
 add_executable(bubblebed main.cpp)
 # bubblebed_glx_shim + ENABLE_EXPORTS: headless VTK over OSMesa (render/glx_shim.cpp).

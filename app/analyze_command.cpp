@@ -1,4 +1,4 @@
-#include "analyze_command.hpp"
+#include "app/analyze_command.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,10 @@
 #include <map>
 #include <sstream>
 
-#include "analysis_plots.hpp"
-#include "reference_data.hpp"
+#include "render/analysis_plots.hpp"
+#include "analysis/csv_table.hpp"
+#include "analysis/experiment.hpp"
+#include "analysis/report.hpp"
 
 namespace bubblebed {
 
@@ -115,18 +117,6 @@ RunSeries read_run_series(const fs::path& file, std::vector<std::string>& notes)
   return run;
 }
 
-Series parse_reference(const std::string& file_name, const std::string& value_column) {
-  const char* text = embedded_reference_csv(file_name);
-  std::istringstream in(text ? text : "");
-  const std::string label = "cases/reference/vanwachem2001/" + file_name + " (embedded)";
-  const CsvTable table = read_csv(in, label);
-  Series s;
-  s.t_s = require_column(table, "t", label);
-  s.value = require_column(table, value_column, label);
-  check_series(s);
-  return s;
-}
-
 std::vector<std::string> describe(const std::map<std::string, std::string>& case_keys,
                                   const RunSeries& run) {
   std::ostringstream keys;
@@ -164,21 +154,6 @@ void write_file(const fs::path& file, const std::string& text) {
 }
 
 }  // namespace
-
-const char* embedded_reference_csv(const std::string& file_name) {
-  if (file_name == "height.csv") return kReferenceHeightCsv;
-  if (file_name == "relative_pressure.csv") return kReferenceRelativePressureCsv;
-  if (file_name == "solids_fraction.csv") return kReferenceSolidsFractionCsv;
-  return nullptr;
-}
-
-ExperimentSeries embedded_experiment() {
-  ExperimentSeries e;
-  e.solids_fraction = parse_reference("solids_fraction.csv", "solids_fraction");
-  e.relative_pressure = parse_reference("relative_pressure.csv", "p");
-  e.bed_height = parse_reference("height.csv", "h");
-  return e;
-}
 
 int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream& err) {
   try {

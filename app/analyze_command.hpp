@@ -1,5 +1,5 @@
 // `bubblebed analyze RUN_DIR`: the measures of MODEL.md section 6 for a run
-// next to the experiment and the paper (solver/run_analysis.hpp). Reads
+// next to the experiment and the paper (analysis/run_analysis.hpp). Reads
 // RUN_DIR/case.toml (shown in the header) and RUN_DIR/diagnostics.csv
 // (columns by header name), and writes RUN_DIR/analysis.md (also printed to
 // out), RUN_DIR/analysis.csv and RUN_DIR/analysis_spectra.csv. The
@@ -10,19 +10,10 @@
 #include <ostream>
 #include <string>
 
-#include "run_analysis.hpp"
-
 namespace bubblebed {
 
 // Returns the exit code: 0 done (incomplete windows are reported in the
 // output and on err), 2 a missing or malformed input file (named on err).
 int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream& err);
-
-// The embedded copy of cases/reference/vanwachem2001/<file_name> ("height.csv",
-// "relative_pressure.csv", "solids_fraction.csv"), or nullptr.
-const char* embedded_reference_csv(const std::string& file_name);
-
-// The experiment's three series parsed from the embedded copies.
-ExperimentSeries embedded_experiment();
 
 }  // namespace bubblebed

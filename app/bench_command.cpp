@@ -1,4 +1,4 @@
-#include "bench_command.hpp"
+#include "app/bench_command.hpp"
 
 #include <omp.h>
 
@@ -8,9 +8,9 @@
 #include <numeric>
 #include <vector>
 
-#include "derived.hpp"
-#include "dem.hpp"
-#include "pack_command.hpp"
+#include "solver/config/derived.hpp"
+#include "solver/dem/dem.hpp"
+#include "app/pack_command.hpp"
 
 namespace bubblebed {
 

@@ -3,7 +3,7 @@
 
 #include <ostream>
 
-#include "case.hpp"
+#include "solver/config/case.hpp"
 
 namespace bubblebed {
 

@@ -1,7 +1,7 @@
-#include "case_options.hpp"
+#include "app/case_options.hpp"
 
-#include "case_fields.hpp"
-#include "default_case.hpp"
+#include "solver/config/case_fields.hpp"
+#include "app/default_case.hpp"
 
 namespace bubblebed {
 

@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "case.hpp"
+#include "solver/config/case.hpp"
 
 namespace bubblebed {
 

@@ -1,4 +1,4 @@
-#include "cli.hpp"
+#include "app/cli.hpp"
 
 #include <omp.h>
 
@@ -10,13 +10,13 @@
 
 #include <CLI/CLI.hpp>
 
-#include "bench_command.hpp"
-#include "case_fields.hpp"
-#include "case_options.hpp"
-#include "analyze_command.hpp"
-#include "pack_command.hpp"
-#include "render_command.hpp"
-#include "run_command.hpp"
+#include "app/bench_command.hpp"
+#include "solver/config/case_fields.hpp"
+#include "app/case_options.hpp"
+#include "app/analyze_command.hpp"
+#include "app/pack_command.hpp"
+#include "app/render_command.hpp"
+#include "app/run_command.hpp"
 
 namespace bubblebed {
 namespace {

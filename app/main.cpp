@@ -1,5 +1,5 @@
 #include <iostream>
 
-#include "cli.hpp"
+#include "app/cli.hpp"
 
 int main(int argc, char** argv) { return bubblebed::run_cli(argc, argv, std::cout, std::cerr); }

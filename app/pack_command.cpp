@@ -1,4 +1,4 @@
-#include "pack_command.hpp"
+#include "app/pack_command.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,11 +6,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bed_height.hpp"
-#include "checkpoint.hpp"
-#include "derived.hpp"
-#include "packing.hpp"
-#include "progress.hpp"
+#include "solver/measures/bed_height.hpp"
+#include "solver/run/checkpoint.hpp"
+#include "solver/config/derived.hpp"
+#include "solver/run/packing.hpp"
+#include "app/progress.hpp"
 
 namespace bubblebed {
 

@@ -3,9 +3,9 @@
 
 #include <ostream>
 
-#include "case.hpp"
-#include "dem.hpp"
-#include "particles.hpp"
+#include "solver/config/case.hpp"
+#include "solver/dem/dem.hpp"
+#include "solver/dem/particles.hpp"
 
 namespace bubblebed {
 

@@ -1,10 +1,10 @@
-#include "render_command.hpp"
+#include "app/render_command.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 
-#include "run_snapshot.hpp"
+#include "app/run_snapshot.hpp"
 
 namespace bubblebed {
 

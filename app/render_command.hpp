@@ -4,7 +4,7 @@
 #include <ostream>
 #include <string>
 
-#include "case.hpp"
+#include "solver/config/case.hpp"
 
 namespace bubblebed {
 

@@ -1,4 +1,4 @@
-#include "run_command.hpp"
+#include "app/run_command.hpp"
 
 #include <csignal>
 #include <cmath>
@@ -7,13 +7,13 @@
 #include <fstream>
 #include <memory>
 
-#include "case_fields.hpp"
-#include "checkpoint.hpp"
-#include "diagnostics.hpp"
-#include "pack_command.hpp"
-#include "progress.hpp"
-#include "run_snapshot.hpp"
-#include "simulation.hpp"
+#include "solver/config/case_fields.hpp"
+#include "solver/run/checkpoint.hpp"
+#include "solver/run/diagnostics.hpp"
+#include "app/pack_command.hpp"
+#include "app/progress.hpp"
+#include "app/run_snapshot.hpp"
+#include "solver/run/simulation.hpp"
 
 namespace bubblebed {
 namespace {

@@ -1,8 +1,8 @@
-#include "run_snapshot.hpp"
+#include "app/run_snapshot.hpp"
 
 #include <cmath>
 
-#include "case_fields.hpp"
+#include "solver/config/case_fields.hpp"
 
 namespace bubblebed {
 namespace {

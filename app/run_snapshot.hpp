@@ -4,9 +4,9 @@
 // asked for is neither computed nor copied.
 #pragma once
 
-#include "case.hpp"
-#include "run_output.hpp"
-#include "simulation.hpp"
+#include "solver/config/case.hpp"
+#include "render/run_output.hpp"
+#include "solver/run/simulation.hpp"
 
 namespace bubblebed {
 

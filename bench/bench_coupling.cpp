@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <vector>
 
-#include "case.hpp"
-#include "checkpoint.hpp"
-#include "coupling.hpp"
-#include "dem.hpp"
-#include "packing.hpp"
-#include "simulation.hpp"
+#include "solver/config/case.hpp"
+#include "solver/run/checkpoint.hpp"
+#include "solver/coupling/coupling.hpp"
+#include "solver/dem/dem.hpp"
+#include "solver/run/packing.hpp"
+#include "solver/run/simulation.hpp"
 
 using namespace bubblebed;
 

@@ -20,8 +20,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "gas_solver.hpp"
-#include "gidaspow.hpp"
+#include "solver/gas/gas_solver.hpp"
+#include "solver/laws/gidaspow.hpp"
 
 using namespace bubblebed;
 

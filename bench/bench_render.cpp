@@ -31,8 +31,8 @@
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "scenes.hpp"
-#include "series_writer.hpp"
+#include "render/scenes.hpp"
+#include "render/series_writer.hpp"
 
 using namespace bubblebed::render;
 

@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "checkpoint.hpp"
-#include "simulation.hpp"
+#include "solver/run/checkpoint.hpp"
+#include "solver/run/simulation.hpp"
 
 using namespace bubblebed;
 

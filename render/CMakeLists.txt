@@ -24,7 +24,7 @@ add_library(bubblebed_render STATIC
   text_style.cpp
   vtk_data.cpp
 )
-target_include_directories(bubblebed_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bubblebed_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(bubblebed_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIR})
 # OSMesa first, so that the gl* entry points resolve to it and not to
 # libGL/libOpenGL, which VTK's libraries pull in.
@@ -34,7 +34,7 @@ target_link_libraries(bubblebed_render PUBLIC
   VTK::IOImage VTK::IOMovie VTK::IOOggTheora VTK::IOXML VTK::IOXMLParser
   VTK::RenderingAnnotation VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2
-  PNG::PNG Threads::Threads bubblebed_solver)
+  PNG::PNG Threads::Threads bubblebed_solver bubblebed_analysis)
 # The object factories (OpenGL renderer, FreeType text, 2D context device).
 vtk_module_autoinit(TARGETS bubblebed_render MODULES
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::RenderingOpenGL2)

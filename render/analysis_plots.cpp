@@ -1,9 +1,9 @@
-#include "analysis_plots.hpp"
+#include "render/analysis_plots.hpp"
 
 #include <filesystem>
 
-#include "plots.hpp"
-#include "spectrum.hpp"
+#include "render/plots.hpp"
+#include "analysis/spectrum.hpp"
 
 namespace bubblebed::render {
 namespace {

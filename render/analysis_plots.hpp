@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "run_analysis.hpp"
+#include "analysis/run_analysis.hpp"
 
 namespace bubblebed::render {
 

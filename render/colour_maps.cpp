@@ -1,5 +1,5 @@
 // render/colour_maps.cpp: viridis as a function and as a vtkLookupTable.
-#include "colour_maps.hpp"
+#include "render/colour_maps.hpp"
 
 #include <algorithm>
 #include <cmath>

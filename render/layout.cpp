@@ -4,7 +4,7 @@
 // (bed, gap, colour bar) fits the image; the panels sit side by side as a
 // centred group, and each renderer's strip reaches halfway to its
 // neighbours (the outer ones to the image edges).
-#include "layout.hpp"
+#include "render/layout.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // ffmpeg reads numbered frames from a printf pattern, so the frames are
 // linked as DIR/000000.png, ... in a temporary directory next to the
 // output, which is removed afterwards.
-#include "movie.hpp"
+#include "render/movie.hpp"
 
 #include <cstdlib>
 #include <filesystem>

@@ -7,7 +7,7 @@
 // copies the frame to the framebuffer that is bound, which is OSMesa's
 // buffer. The OffScreenRendering flag stays off: it would make VTK look for
 // an X or EGL off-screen path of its own.
-#include "offscreen_window.hpp"
+#include "render/offscreen_window.hpp"
 
 #include <GL/osmesa.h>
 

@@ -1,7 +1,7 @@
 // render/panel_parts.cpp: camera, walls, colour bar and time label.
-#include "panel_parts.hpp"
+#include "render/panel_parts.hpp"
 
-#include "text_style.hpp"
+#include "render/text_style.hpp"
 
 #include <cstdio>
 

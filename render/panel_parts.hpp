@@ -10,7 +10,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "layout.hpp"
+#include "render/layout.hpp"
 
 class vtkRenderer;
 class vtkScalarBarActor;

@@ -1,5 +1,5 @@
 // render/particle_panel.cpp: point splats cut to discs, coloured by a table.
-#include "particle_panel.hpp"
+#include "render/particle_panel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +17,8 @@
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 
-#include "colour_maps.hpp"
-#include "panel_parts.hpp"
+#include "render/colour_maps.hpp"
+#include "render/panel_parts.hpp"
 
 namespace bubblebed::render {
 

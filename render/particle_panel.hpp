@@ -8,8 +8,8 @@
 
 #include <vtkSmartPointer.h>
 
-#include "frames.hpp"
-#include "layout.hpp"
+#include "render/frames.hpp"
+#include "render/layout.hpp"
 
 class vtkFloatArray;
 class vtkPointGaussianMapper;

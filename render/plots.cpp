@@ -1,5 +1,5 @@
 // render/plots.cpp: a vtkChartXY in a vtkContextActor of an offscreen window.
-#include "plots.hpp"
+#include "render/plots.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -23,9 +23,9 @@
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
-#include "offscreen_window.hpp"
-#include "png_file.hpp"
-#include "text_style.hpp"
+#include "render/offscreen_window.hpp"
+#include "render/png_file.hpp"
+#include "render/text_style.hpp"
 
 namespace bubblebed::render {
 

@@ -1,5 +1,5 @@
 // render/png_file.cpp: libpng writer and reader for frames and tests.
-#include "png_file.hpp"
+#include "render/png_file.hpp"
 
 #include <png.h>
 

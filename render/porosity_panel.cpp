@@ -1,5 +1,5 @@
 // render/porosity_panel.cpp: cell colours and the eps_g iso-line.
-#include "porosity_panel.hpp"
+#include "render/porosity_panel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,8 +20,8 @@
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 
-#include "colour_maps.hpp"
-#include "panel_parts.hpp"
+#include "render/colour_maps.hpp"
+#include "render/panel_parts.hpp"
 
 namespace bubblebed::render {
 

@@ -9,8 +9,8 @@
 
 #include <vtkSmartPointer.h>
 
-#include "frames.hpp"
-#include "layout.hpp"
+#include "render/frames.hpp"
+#include "render/layout.hpp"
 
 class vtkFlyingEdges2D;
 class vtkFloatArray;

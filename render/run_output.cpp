@@ -1,4 +1,4 @@
-#include "run_output.hpp"
+#include "render/run_output.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -8,8 +8,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "movie.hpp"
-#include "series_writer.hpp"
+#include "render/movie.hpp"
+#include "render/series_writer.hpp"
 
 namespace bubblebed::render {
 namespace {

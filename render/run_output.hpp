@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "scenes.hpp"
-#include "series_reader.hpp"
+#include "render/scenes.hpp"
+#include "render/series_reader.hpp"
 
 namespace bubblebed::render {
 

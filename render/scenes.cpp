@@ -1,5 +1,5 @@
 // render/scenes.cpp: panels composed into scenes; timing of each frame.
-#include "scenes.hpp"
+#include "render/scenes.hpp"
 
 #include <chrono>
 #include <optional>
@@ -10,10 +10,10 @@
 #include <vtkRenderer.h>
 #include <vtkTextActor.h>
 
-#include "offscreen_window.hpp"
-#include "panel_parts.hpp"
-#include "png_file.hpp"
-#include "porosity_panel.hpp"
+#include "render/offscreen_window.hpp"
+#include "render/panel_parts.hpp"
+#include "render/png_file.hpp"
+#include "render/porosity_panel.hpp"
 
 namespace bubblebed::render {
 

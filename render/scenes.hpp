@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "frames.hpp"
-#include "layout.hpp"
-#include "particle_panel.hpp"
+#include "render/frames.hpp"
+#include "render/layout.hpp"
+#include "render/particle_panel.hpp"
 
 namespace bubblebed::render {
 

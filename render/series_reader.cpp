@@ -1,5 +1,5 @@
 // render/series_reader.cpp: .pvd by vtkXMLDataParser; .vtu/.vti by VTK's readers.
-#include "series_reader.hpp"
+#include "render/series_reader.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

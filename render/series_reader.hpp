@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "frames.hpp"
-#include "series_writer.hpp"
+#include "render/frames.hpp"
+#include "render/series_writer.hpp"
 
 namespace bubblebed::render {
 

@@ -1,5 +1,5 @@
 // render/series_writer.cpp: XML writers, temporary names, atomic .pvd.
-#include "series_writer.hpp"
+#include "render/series_writer.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -11,7 +11,7 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include "series_reader.hpp"
+#include "render/series_reader.hpp"
 
 namespace bubblebed::render {
 

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "frames.hpp"
-#include "vtk_data.hpp"
+#include "render/frames.hpp"
+#include "render/vtk_data.hpp"
 
 class vtkDataObject;
 

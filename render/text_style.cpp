@@ -1,5 +1,5 @@
 // render/text_style.cpp: font, size and colour of text.
-#include "text_style.hpp"
+#include "render/text_style.hpp"
 
 #include <filesystem>
 

@@ -1,5 +1,5 @@
 // render/vtk_data.cpp: copies of the selected arrays into VTK arrays.
-#include "vtk_data.hpp"
+#include "render/vtk_data.hpp"
 
 #include <initializer_list>
 #include <stdexcept>

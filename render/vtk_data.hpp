@@ -19,7 +19,7 @@
 
 #include <vtkSmartPointer.h>
 
-#include "frames.hpp"
+#include "render/frames.hpp"
 
 class vtkImageData;
 class vtkUnstructuredGrid;

@@ -1,30 +1,32 @@
-# solver/: the physics, the time loop, diagnostics, checkpoints. No VTK.
+# solver/: the physics, the time loop, diagnostics, checkpoints. Eigen and
+# OpenMP only, no VTK. One library; the folders are its layers, each
+# including only the layers below it (README, "Architecture"):
+#   util <- laws <- dem, gas <- coupling <- measures <- run;  config feeds run.
+# Every include names its path from the project root ("solver/gas/grid.hpp").
 add_library(bubblebed_solver STATIC
-  bed_height.cpp
-  block_tridiagonal.cpp
-  case.cpp
-  case_fields.cpp
-  cell_list.cpp
-  checkpoint.cpp
-  coupling.cpp
-  disc_overlap.cpp
-  dem.cpp
-  derived.cpp
-  diagnostics.cpp
-  gas_interpolation.cpp
-  gas_solver.cpp
-  grid_porosity.cpp
-  line_tdma.cpp
-  local_porosity.cpp
-  neighbour_list.cpp
-  packing.cpp
-  pressure_solver.cpp
-  probes.cpp
-  simulation.cpp
-  run_analysis.cpp
-  spectrum.cpp
+  dem/cell_list.cpp
+  dem/dem.cpp
+  dem/neighbour_list.cpp
+  gas/block_tridiagonal.cpp
+  gas/gas_solver.cpp
+  gas/line_tdma.cpp
+  gas/pressure_solver.cpp
+  coupling/coupling.cpp
+  coupling/disc_overlap.cpp
+  coupling/gas_interpolation.cpp
+  coupling/grid_porosity.cpp
+  coupling/local_porosity.cpp
+  measures/bed_height.cpp
+  measures/probes.cpp
+  config/case.cpp
+  config/case_fields.cpp
+  config/derived.cpp
+  run/checkpoint.cpp
+  run/diagnostics.cpp
+  run/packing.cpp
+  run/simulation.cpp
 )
-target_include_directories(bubblebed_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bubblebed_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bubblebed_solver PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
 # GCC 12 warns falsely (maybe-uninitialized) inside Eigen kernels with -march=native.
-set_source_files_properties(block_tridiagonal.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(gas/block_tridiagonal.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

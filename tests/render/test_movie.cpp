@@ -10,9 +10,9 @@
 
 #include <gtest/gtest.h>
 
-#include "movie.hpp"
-#include "png_file.hpp"
-#include "render_test_support.hpp"
+#include "render/movie.hpp"
+#include "render/png_file.hpp"
+#include "tests/render/render_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace bubblebed::render;

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "plots.hpp"
-#include "png_file.hpp"
-#include "render_test_support.hpp"
+#include "render/plots.hpp"
+#include "render/png_file.hpp"
+#include "tests/render/render_test_support.hpp"
 
 using namespace bubblebed::render;
 using namespace bubblebed::render::test;

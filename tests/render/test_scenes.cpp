@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
-#include "colour_maps.hpp"
-#include "png_file.hpp"
-#include "render_test_support.hpp"
-#include "scenes.hpp"
+#include "render/colour_maps.hpp"
+#include "render/png_file.hpp"
+#include "tests/render/render_test_support.hpp"
+#include "render/scenes.hpp"
 
 using namespace bubblebed::render;
 using namespace bubblebed::render::test;

@@ -1,4 +1,4 @@
-// A writer process killed with SIGKILL at a random moment leaves a .pvd
+// A writer process killed with SIGKILL at an arbitrary moment leaves a .pvd
 // that is valid XML, with increasing times, naming only files that exist
 // and that VTK reads completely.
 //
@@ -26,8 +26,8 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
-#include "render_test_support.hpp"
-#include "series_writer.hpp"
+#include "tests/render/render_test_support.hpp"
+#include "render/series_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace bubblebed::render;
@@ -102,7 +102,9 @@ std::size_t check_collection(const fs::path& dir) {
 }  // namespace
 
 TEST(SeriesWriterKill, PvdStaysValidWhenTheWriterIsKilled) {
-  std::mt19937 rng(std::random_device{}());
+  // seeded: the same five delays in every run (a kill may still land at
+  // any point of the writer's progress on a loaded machine)
+  std::mt19937 rng(20261215);
   std::uniform_int_distribution<int> delay_ms(150, 900);
   int killed_mid_file = 0;
   for (int round = 0; round < 5; ++round) {
@@ -116,9 +118,12 @@ TEST(SeriesWriterKill, PvdStaysValidWhenTheWriterIsKilled) {
     int status = 0;
     ASSERT_EQ(waitpid(pid, &status, 0), pid);
     ASSERT_TRUE(WIFSIGNALED(status)) << "the writer exited by itself, status " << status;
+    // a kill before the writer made particles/ (a slow start on a loaded
+    // machine) is a valid outcome: no .pvd, nothing listed
     bool partial = false;
-    for (const auto& f : fs::directory_iterator(dir / "particles"))
-      partial = partial || f.path().extension() == ".tmp";
+    if (fs::exists(dir / "particles"))
+      for (const auto& f : fs::directory_iterator(dir / "particles"))
+        partial = partial || f.path().extension() == ".tmp";
     killed_mid_file += partial;
     const std::size_t entries = check_collection(dir);
     std::printf("kill after %d ms: %zu complete outputs listed%s\n", wait, entries,

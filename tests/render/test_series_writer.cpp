@@ -25,9 +25,9 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
-#include "render_test_support.hpp"
-#include "series_reader.hpp"
-#include "series_writer.hpp"
+#include "tests/render/render_test_support.hpp"
+#include "render/series_reader.hpp"
+#include "render/series_writer.hpp"
 
 namespace fs = std::filesystem;
 using namespace bubblebed::render;

@@ -1,0 +1,24 @@
+# analysis/: the offline analysis of a run's signals (spectrum, window
+# statistics, the comparison with the experiment and the paper, CSV reading,
+# report writers). Its own library: linked by app/ and render/, not part of
+# the solver, which it does not include.
+# The experiment's data (cases/reference/vanwachem2001), embedded.
+foreach(name height relative_pressure solids_fraction)
+  set(reference_file ${PROJECT_SOURCE_DIR}/cases/reference/vanwachem2001/${name}.csv)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${reference_file})
+  file(READ ${reference_file} BUBBLEBED_REFERENCE_${name})
+endforeach()
+configure_file(reference_data.hpp.in ${PROJECT_BINARY_DIR}/generated/analysis/reference_data.hpp @ONLY)
+
+add_library(bubblebed_analysis STATIC
+  csv_table.cpp
+  experiment.cpp
+  report.cpp
+  run_analysis.cpp
+  signal_analysis.cpp
+  spectrum.cpp
+)
+# generated headers ("analysis/reference_data.hpp") from the build tree
+target_include_directories(bubblebed_analysis PUBLIC ${PROJECT_SOURCE_DIR}
+                                              PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(bubblebed_analysis PUBLIC Eigen3::Eigen)

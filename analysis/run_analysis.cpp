@@ -1,0 +1,116 @@
+#include "analysis/run_analysis.hpp"
+
+#include <sstream>
+#include <string>
+
+#include "analysis/text_format.hpp"
+
+namespace bubblebed {
+namespace {
+
+// The paper's windows (MODEL.md section 6).
+constexpr double kBedWindowStart = 2.0, kBedWindowEnd = 4.0;             // s
+constexpr double kPressureWindowStart = 3.0, kPressureWindowEnd = 6.0;   // s
+// The experiment's digitized points are resampled at this step for the FFT.
+constexpr double kExperimentStep = 1e-3;   // s
+
+// The paper's figures for one signal: cases/reference/vanwachem2001/README.md.
+SignalComparison make_signal(const std::string& name, const std::string& label,
+                             const std::string& unit, double start_s, double end_s) {
+  SignalComparison c;
+  c.name = name;
+  c.label = label;
+  c.unit = unit;
+  c.start_s = start_s;
+  c.end_s = end_s;
+  return c;
+}
+
+SignalComparison solids_fraction_signal() {
+  SignalComparison c = make_signal("solids_fraction_45mm", "solids fraction at 45 mm", "-",
+                                   kBedWindowStart, kBedWindowEnd);
+  c.paper_simulation = {"slightly below 0.125", "0.525 (= 1 - eps_mf)", "", "a bit over 4 in 2 s"};
+  c.paper_experiment = {"about 0.15", "just over 0.5", "", "about 5.5 in 2 s"};
+  return c;
+}
+
+SignalComparison pressure_signal() {
+  SignalComparison c = make_signal("relative_pressure_45mm", "relative pressure at 45 mm", "Pa",
+                                   kPressureWindowStart, kPressureWindowEnd);
+  c.paper_simulation = {"", "", "amplitude very close to experiment", "about 6.5 in 3 s"};
+  c.paper_experiment = {"", "", "", "about 7 in 3 s"};
+  return c;
+}
+
+SignalComparison bed_height_signal(const std::string& measure) {
+  SignalComparison c = make_signal("bed_height_" + measure, "bed height (" + measure + ")", "m",
+                                   kBedWindowStart, kBedWindowEnd);
+  c.paper_simulation = {"slightly above 0.10 m", "slightly above 0.16 m", "", "about 4.5 in 2-4 s"};
+  c.paper_experiment = {"slightly below 0.10 m", "slightly below 0.16 m", "", "about 5.5 in 2-4 s"};
+  return c;
+}
+
+std::string window_note(const std::string& label, const SignalComparison& c,
+                        const SignalAnalysis& a) {
+  std::ostringstream note;
+  note << label << ": " << c.label << ", window " << fixed(c.start_s, 0) << "-"
+       << fixed(c.end_s, 0) << " s ";
+  if (a.coverage == Coverage::missing)
+    note << "missing (no data in it)";
+  else
+    note << "incomplete: data cover " << fixed(a.stats.start_s, 3) << "-"
+         << fixed(a.stats.end_s, 3) << " s only; figures are over that part";
+  return note.str();
+}
+
+void add_notes(const SignalComparison& c, std::vector<std::string>& notes) {
+  if (c.run.coverage != Coverage::complete) notes.push_back(window_note("run", c, c.run));
+  if (c.has_experiment && c.experiment.coverage != Coverage::complete)
+    notes.push_back(window_note("experiment", c, c.experiment));
+}
+
+}  // namespace
+
+RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment) {
+  RunAnalysis a;
+  RunSeries run = raw;
+  for (Series* s : {&run.solids_fraction, &run.pressure, &run.bed_height_p99, &run.bed_height_top,
+                    &run.bed_height_profile})
+    if (!s->t_s.empty()) *s = moving_average(*s, kRunSmoothing);
+  std::ostringstream line;
+  line << "run signals low-passed by a centred " << 1e3 * kRunSmoothing
+       << " ms moving average before analysis";
+  const Series raw_pressure = clip_to_window(raw.pressure, 3.0, 6.0);
+  if (raw_pressure.t_s.size() >= 2)
+    line << "; the raw pressure at 45 mm spans " << window_stats(raw_pressure).range
+         << " Pa in 3-6 s";
+  a.smoothing = line.str();
+  SignalComparison solids = solids_fraction_signal();
+  solids.run = analyze_signal(run.solids_fraction, solids.start_s, solids.end_s, run.step_s, false);
+  solids.experiment = analyze_signal(experiment.solids_fraction, solids.start_s, solids.end_s,
+                                     kExperimentStep, false);
+  SignalComparison pressure = pressure_signal();
+  pressure.run = analyze_signal(run.pressure, pressure.start_s, pressure.end_s, run.step_s, true);
+  pressure.experiment = analyze_signal(experiment.relative_pressure, pressure.start_s,
+                                       pressure.end_s, kExperimentStep, false);
+  a.signals = {solids, pressure};
+  const std::pair<std::string, const Series*> heights[] = {
+      {"p99", &run.bed_height_p99}, {"top", &run.bed_height_top},
+      {"profile", &run.bed_height_profile}};
+  for (const auto& [measure, series] : heights) {
+    if (series->t_s.empty()) continue;
+    SignalComparison h = bed_height_signal(measure);
+    h.run = analyze_signal(*series, h.start_s, h.end_s, run.step_s, false);
+    // The experiment is compared once, with the default measure.
+    h.has_experiment = measure == "p99";
+    if (h.has_experiment)
+      h.experiment = analyze_signal(experiment.bed_height, h.start_s, h.end_s, kExperimentStep,
+                                    false);
+    (h.has_experiment ? a.signals : a.other_bed_heights).push_back(h);
+  }
+  for (const auto& c : a.signals) add_notes(c, a.notes);
+  for (const auto& c : a.other_bed_heights) add_notes(c, a.notes);
+  return a;
+}
+
+}  // namespace bubblebed

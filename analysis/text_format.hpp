@@ -1,0 +1,19 @@
+// Numbers as text for the analysis reports and notes.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace bubblebed {
+
+// `v` formatted by printf's `fmt`, which takes the precision first ("%.*f").
+inline std::string format_number(const char* fmt, double v, int precision) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, fmt, precision, v);
+  return buf;
+}
+
+// `v` with `decimals` after the point.
+inline std::string fixed(double v, int decimals) { return format_number("%.*f", v, decimals); }
+
+}  // namespace bubblebed

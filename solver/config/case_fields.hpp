@@ -1,0 +1,103 @@
+// The one list of Case fields: name (= TOML key = --option), reference to the
+// field, help with unit and allowed range. The CLI binds options from it and
+// to_toml() writes a resolved case file from it, so the two cannot drift.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "solver/config/case.hpp"
+
+namespace bubblebed {
+
+template <class CaseT, class Visit>
+void for_each_case_field(CaseT& c, Visit&& f) {
+  f("domain_width", c.domain_width, "bed width W [m]");
+  f("domain_height", c.domain_height, "bed height H [m]");
+  f("particle_count", c.particle_count, "number of particles N [-]");
+  f("particle_diameter", c.particle_diameter, "particle diameter d_p [m], > 0");
+  f("particle_density", c.particle_density, "particle density rho_p [kg/m3], > 0");
+  f("spring_stiffness", c.spring_stiffness, "normal spring stiffness k_n [N/m], > 0");
+  f("restitution", c.restitution, "restitution coefficient e [-], in (0, 1]");
+  f("friction", c.friction, "Coulomb friction coefficient f [-], >= 0");
+  f("tangential_stiffness_ratio", c.tangential_stiffness_ratio,
+    "tangential stiffness k_t / k_n [-], > 0");
+  f("tangential_damping_ratio", c.tangential_damping_ratio,
+    "tangential damping eta_t / eta_n [-], >= 0");
+  f("gravity", c.gravity, "gravitational acceleration, in -y [m/s2], >= 0");
+  f("cfd_dt", c.cfd_dt, "gas (CFD) time step dt_g [s]");
+  f("dem_dt", c.dem_dt,
+    "largest DEM time step dt_p [s], <= t_c/10; the DEM runs ceil(cfd_dt/dem_dt) equal substeps");
+  f("neighbour_skin", c.neighbour_skin, "Verlet list skin [d_p], > 0");
+  f("gas_density", c.gas_density, "gas density rho_g [kg/m3]");
+  f("gas_viscosity", c.gas_viscosity, "gas dynamic viscosity mu_g [Pa s]");
+  f("inlet_velocity", c.inlet_velocity, "superficial inlet velocity U [m/s]");
+  f("grid_nx", c.grid_nx, "gas cells across the bed [-], >= 3, dx >= d_p");
+  f("grid_ny", c.grid_ny, "gas cells up the bed [-], >= 3, dy >= d_p");
+  f("domain_depth", c.domain_depth, "depth of the 2D bed [d_p], > 0");
+  f("gas_convection", c.gas_convection,
+    "gas convection scheme: power_law, hybrid, upwind or van_leer");
+  f("gas_mass_tolerance", c.gas_mass_tolerance,
+    "SIMPLER stops when the mass residual over rho_g U W is below [-], > 0");
+  f("gas_max_outer_iterations", c.gas_max_outer_iterations,
+    "SIMPLER outer iterations per step before the run stops [-], >= 1");
+  f("coupling", c.coupling,
+    "interaction scheme: decoupled (the paper's: local-porosity drag, grid-scale Gidaspow "
+    "source) or coupled (classic: source = sum of particle drags)");
+  f("kernel_length", c.kernel_length, "kernel smoothing length l [d_p]");
+  f("kernel_lambda", c.kernel_lambda, "local porosity multiplier lambda [-]");
+  f("porosity_min", c.porosity_min, "porosity floor eps_min [-], in (0, 1)");
+  f("local_porosity_interval", c.local_porosity_interval,
+    "CFD steps between local-porosity kernel sums [-], >= 1");
+  f("end_time", c.end_time, "simulated time of bubblebed run [s], > 0");
+  f("run_dir", c.run_dir, "output directory of bubblebed run [path]");
+  f("diagnostics_interval", c.diagnostics_interval,
+    "simulated time between rows of diagnostics.csv [s], >= cfd_dt");
+  f("checkpoint_interval", c.checkpoint_interval, "simulated time between checkpoints [s], > 0");
+  f("probe_height", c.probe_height,
+    "height of the measuring line (solids fraction, pressure) [m], in (0, H)");
+  f("bubble_porosity", c.bubble_porosity, "eps_g above which a cell counts as bubble [-]");
+  f("output_interval", c.output_interval,
+    "simulated time between ParaView files (particles.pvd, fields.pvd) [s], 0 = none");
+  f("output_fields", c.output_fields,
+    "fields written: all, or a comma-separated list of velocity, angular_velocity, "
+    "local_porosity, drag, contacts (particles), porosity, solids_fraction, gas_velocity, "
+    "pressure, beta, particle_velocity, bubble (grid)");
+  f("frame_interval", c.frame_interval, "simulated time between PNG frames [s], 0 = none");
+  f("frame_scenes", c.frame_scenes,
+    "frames drawn: comma-separated list of particles, porosity, combined");
+  f("frame_colour", c.frame_colour, "particle colour: speed or local_porosity");
+  f("frame_width", c.frame_width, "frame width [px], 64-4096");
+  f("frame_height", c.frame_height, "frame height [px], 64-4096");
+  f("frame_view_height", c.frame_view_height,
+    "height of bed shown from the distributor up [m], 0 = the whole bed");
+  f("frame_speed_max", c.frame_speed_max, "top of the speed colour scale [m/s], > 0");
+  f("movie_fps", c.movie_fps, "frames per second of the animation [-], 0 = none");
+  f("pack_seed", c.pack_seed, "random seed of the particle insertion [-]");
+  f("pack_fill_fraction", c.pack_fill_fraction,
+    "area fraction of the insertion region [-], in (0, 0.5)");
+  f("pack_ke_threshold", c.pack_ke_threshold,
+    "settled when the kinetic energy per particle is below [J]");
+  f("pack_max_speed", c.pack_max_speed,
+    "speed cap while settling (gentle deposition) [m/s], >= 0, 0 = free fall");
+  f("pack_min_time", c.pack_min_time, "settle for at least [s]");
+  f("pack_max_time", c.pack_max_time, "fail if not settled after [s]");
+  f("pack_file", c.pack_file, "packed-state checkpoint file [path]");
+  f("threads", c.threads, "OpenMP threads [-], 0 = all cores");
+}
+
+// The names output_fields accepts ("all" = every one), particles then grid.
+inline const char* const kParticleOutputFields[] = {"velocity", "angular_velocity",
+                                                    "local_porosity", "drag", "contacts"};
+inline const char* const kGridOutputFields[] = {"porosity",         "solids_fraction", "gas_velocity",
+                                                "pressure",         "beta",            "particle_velocity",
+                                                "bubble"};
+// True if output_fields selects `name`.
+bool output_field_selected(const Case& c, const std::string& name);
+// The comma-separated words of a list option.
+std::vector<std::string> split_list(const std::string& list);
+
+// Every field as `key = value`, doubles to full precision (round-trips).
+std::string to_toml(const Case& c);
+
+}  // namespace bubblebed

@@ -1,0 +1,46 @@
+// The grid porosity and the mean particle velocity per gas cell (MODEL.md
+// section 4; eq (11) of the paper).
+//
+// Each particle's disc (area pi d^2 / 4) is split among the cells it
+// overlaps by the exact overlap areas (disc_overlap.hpp); a disc reaching
+// past a wall (by its contact overlap) counts wholly in the edge cells, so
+// the solid area is conserved. Per cell:
+//   eps_2D = 1 - (solid area) / (dx dy)
+//   eps_3D = 1 - 2/sqrt(pi sqrt 3) (1 - eps_2D)^1.5, floored at eps_min   (11)
+//   v_p    = sum_i a_i v_i / sum_i a_i   (a_i: particle i's area in the cell),
+//            0 in a cell without particles.
+// eps_g of eqs (7)-(10) is eps_3D.
+#pragma once
+
+#include <vector>
+
+#include "solver/coupling/disc_overlap.hpp"
+#include "solver/gas/grid.hpp"
+#include "solver/dem/particles.hpp"
+
+namespace bubblebed {
+
+class GridPorosity {
+ public:
+  GridPorosity(const Grid& g, double diameter, double porosity_min);
+
+  void compute(const Particles& p);
+
+  const CellField& porosity() const { return eps_; }            // eps_3D, floored
+  const CellField& area_porosity() const { return eps_2d_; }    // eps_2D
+  const CellField& particle_u() const { return up_; }           // m/s
+  const CellField& particle_v() const { return vp_; }           // m/s
+  const CellField& solid_area() const { return solid_; }        // m^2 of discs per cell
+  // The cells and fractions of particle i's disc of the last compute().
+  const DiscShares& shares(std::size_t i) const { return shares_[i]; }
+  const Grid& grid() const { return grid_; }
+
+ private:
+  Grid grid_;
+  double radius_, porosity_min_;
+  BinAxis ax_, ay_;
+  std::vector<DiscShares> shares_;
+  CellField solid_, eps_2d_, eps_, up_, vp_;
+};
+
+}  // namespace bubblebed

@@ -1,0 +1,165 @@
+#include "solver/coupling/local_porosity.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/util/bin_index.hpp"
+#include "solver/laws/kernel.hpp"
+
+namespace bubblebed {
+namespace {
+
+// Sum over j in [j0, j1) of shape(|r_i - r_j| / l), also added to acc[j].
+// Compiled twice, for x86-64-v3 (AVX2, 4 doubles a vector) and the
+// baseline (SSE2), chosen at run time: -march=native stays an opt-in.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+double pair_row(double xi, double yi, const double* __restrict xs, const double* __restrict ys,
+                double* __restrict acc, int j0, int j1, double inv_l) {
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (int j = j0; j < j1; ++j) {
+    const double dx = xs[j] - xi, dy = ys[j] - yi;
+    const double w = quintic_shape(std::sqrt(dx * dx + dy * dy) * inv_l);
+    acc[j] += w;
+    sum += w;
+  }
+  return sum;
+}
+
+}  // namespace
+
+LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_reserve)
+    : params_(p) {
+  const double l = p.smoothing_length, support = kQuinticSupport * l;
+  ncx_ = std::max(1, static_cast<int>(p.width / (kColumnWidth * l)));
+  ncy_ = std::max(1, static_cast<int>(p.height / (kRowHeight * l)));
+  cell_x_ = p.width / ncx_;
+  cell_y_ = p.height / ncy_;
+  // columns to either side within the support for each row above: the
+  // nearest points of two cells m rows apart are (m - 1) rows apart
+  const int rows_above = static_cast<int>(std::ceil(support / cell_y_));
+  reach_.assign(rows_above + 1, 0);
+  for (int m = 0; m <= rows_above; ++m) {
+    const double dy = std::max(0, m - 1) * cell_y_;
+    const double half = std::sqrt(std::max(0.0, support * support - dy * dy));
+    reach_[m] = static_cast<int>(std::ceil(half / cell_x_));
+  }
+  inv_l_ = 1.0 / l;
+  pair_factor_ = quintic_normalisation(l) * M_PI / 6.0 * p.diameter * p.diameter;
+  start_.assign(static_cast<std::size_t>(ncx_) * ncy_ + 1, 0);
+  for (auto* v : {&xs_, &ys_, &solids_sum_, &total_}) v->reserve(n_reserve);
+  for (auto& a : acc_) a.reserve(n_reserve);
+  cell_of_.reserve(n_reserve);
+  order_.reserve(n_reserve);
+}
+
+// Counting sort of the particles into cells, row by row.
+void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
+  cell_of_.resize(n);
+  order_.resize(n);
+  xs_.resize(n);
+  ys_.resize(n);
+  std::fill(start_.begin(), start_.end(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int cx = clamped_floor(x[i] / cell_x_, 0, ncx_ - 1);
+    const int cy = clamped_floor(y[i] / cell_y_, 0, ncy_ - 1);
+    cell_of_[i] = cx + ncx_ * cy;
+    ++start_[cell_of_[i] + 1];
+  }
+  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+  // stable placement: order_[k] is the particle at sorted position k
+  for (std::size_t i = 0; i < n; ++i) {
+    const int k = start_[cell_of_[i]]++;
+    order_[k] = static_cast<int>(i);
+  }
+  for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
+  start_[0] = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    xs_[k] = x[order_[k]];
+    ys_[k] = y[order_[k]];
+  }
+  // strip s ends at the first row with at least (s+1) n / kStrips particles below
+  int row = 0;
+  for (int s = 0; s < kStrips; ++s) {
+    strip_row_[s] = row;
+    const long target = (s + 1) * static_cast<long>(n) / kStrips;
+    while (row < ncy_ && start_[ncx_ * row] < target) ++row;
+  }
+  strip_row_[kStrips] = ncy_;
+}
+
+// The pairs whose first particle lies in the rows of one strip.
+void LocalPorosity::sum_strip(int strip) {
+  std::vector<double>& acc = acc_[strip];
+  const int row0 = strip_row_[strip], row1 = strip_row_[strip + 1];
+  const int rows_above = static_cast<int>(reach_.size()) - 1;
+  // the particles this strip's pairs reach: its rows and the rows above
+  std::fill(acc.begin() + strip_begin(strip), acc.begin() + strip_end(strip), 0.0);
+  long candidates = 0;
+  for (int cy = row0; cy < row1; ++cy) {
+    for (int cx = 0; cx < ncx_; ++cx) {
+      const int c = cx + ncx_ * cy;
+      for (int i = start_[c]; i < start_[c + 1]; ++i) {
+        // own row: the rest of the own cell and the cells to the right
+        const int j_end = start_[std::min(cx + reach_[0], ncx_ - 1) + ncx_ * cy + 1];
+        double sum = pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), i + 1, j_end,
+                              inv_l_);
+        candidates += j_end - i - 1;
+        // the rows above, each over the columns the support can reach
+        for (int m = 1; m <= rows_above && cy + m < ncy_; ++m) {
+          const int r = cy + m;
+          const int j0 = start_[std::max(cx - reach_[m], 0) + ncx_ * r];
+          const int j1 = start_[std::min(cx + reach_[m], ncx_ - 1) + ncx_ * r + 1];
+          sum += pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), j0, j1, inv_l_);
+          candidates += j1 - j0;
+        }
+        acc[i] += sum;
+      }
+    }
+  }
+  strip_candidates_[strip] = candidates;
+}
+
+void LocalPorosity::prepare(const double* x, const double* y, std::size_t n) {
+  bin(x, y, n);
+  for (auto& a : acc_) a.resize(n);
+  solids_sum_.resize(n);
+  next_strip_.store(0);
+}
+
+void LocalPorosity::work() {
+  for (int s = next_strip_.fetch_add(1); s < kStrips; s = next_strip_.fetch_add(1)) sum_strip(s);
+}
+
+void LocalPorosity::finish(double* eps) {
+  candidates_ = 0;
+  for (long c : strip_candidates_) candidates_ += c;
+  // the self term W(0) and eq (3) with the floor; the strips in a fixed order
+  const std::size_t n = solids_sum_.size();
+  total_.assign(n, quintic_shape(0.0));
+  for (int strip = 0; strip < kStrips; ++strip)
+    for (int k = strip_begin(strip); k < strip_end(strip); ++k) total_[k] += acc_[strip][k];
+  for (std::size_t k = 0; k < n; ++k) {
+    const double s = pair_factor_ * total_[k];
+    const int i = order_[k];
+    solids_sum_[i] = s;
+    eps[i] = std::max(1.0 - params_.lambda * s, params_.porosity_min);
+  }
+}
+
+void LocalPorosity::compute(const double* x, const double* y, std::size_t n, double* eps) {
+  prepare(x, y, n);
+  if (omp_get_max_threads() == 1) {
+    work();
+  } else {
+#pragma omp parallel num_threads(2)
+    work();
+  }
+  finish(eps);
+}
+
+}  // namespace bubblebed

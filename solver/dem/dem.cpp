@@ -1,0 +1,358 @@
+#include "solver/dem/dem.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace bubblebed {
+
+Dem::Dem(const Case& c, std::size_t n)
+    : Dem(derive(c), c.particle_diameter, c.gravity, {c.domain_width, c.domain_height},
+          c.neighbour_skin * c.particle_diameter, n) {}
+
+Dem::Dem(const Derived& d, double diameter, double gravity, DemGeometry box, double skin,
+         std::size_t n)
+    : radius_(0.5 * diameter),
+      diameter_(diameter),
+      mass_(d.mass),
+      inertia_(d.inertia),
+      gravity_(gravity),
+      box_(box),
+      pair_(d.pair),
+      wall_(d.wall),
+      list_(box.width, box.height, diameter, skin),
+      sort_cells_(box.width, box.height, diameter + skin) {
+  pfx_.reserve(kPairsPerParticle * n);
+  pfy_.reserve(kPairsPerParticle * n);
+  pft_.reserve(kPairsPerParticle * n);
+  saved_history_.reserve(kPairsPerParticle * n);
+  list_.reserve(n, kPairsPerParticle);
+  sort_cells_.reserve(n);
+  order_.reserve(n);
+  inverse_.reserve(n);
+  iscratch_.reserve(n);
+  scratch_.reserve(n);
+}
+
+
+bool Dem::needs_rebuild(const Particles& p) const {
+  return need_build_ || list_.x_ref().size() != p.size() ||
+         max_disp2_ > list_.rebuild_displacement2();
+}
+
+void Dem::step(Particles& p, double dt) {
+  kick_drift(p, dt);
+  if (step_count_ % kSortInterval == 0) {
+    sort_particles(p);
+  } else if (needs_rebuild(p)) {
+    list_.build(p.x.data(), p.y.data(), p.size());
+  }
+  need_build_ = false;
+  compute_contact_forces(p, dt);
+  gather_and_kick(p, dt);
+  ++step_count_;
+}
+
+// Store particles in cell order (neighbours close in memory and in the
+// same thread's block), carrying the pair histories over to the new indices.
+void Dem::sort_particles(Particles& p) {
+  const std::size_t n = p.size();
+  sort_cells_.build(p.x.data(), p.y.data(), n);
+  order_.assign(sort_cells_.items(), sort_cells_.items() + n);
+  inverse_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) inverse_[order_[k]] = static_cast<int>(k);
+  saved_history_.clear();
+  const double* xi = list_.history();
+  if (list_.x_ref().size() == n)
+    for (std::size_t k = 0; k < list_.pair_count(); ++k)
+      if (xi[k] != 0.0)
+        saved_history_.push_back({inverse_[list_.first_of(k)], inverse_[list_.partner(k)], xi[k]});
+  p.permute(order_.data(), scratch_, iscratch_);
+  list_.forget_history();
+  list_.build(p.x.data(), p.y.data(), n);
+  for (const PairHistory& h : saved_history_) list_.set_history(h.i, h.j, h.xi);
+  max_disp2_ = 0.0;
+}
+
+// The three hot loops of a step are kernels over an index range with
+// restrict-qualified arguments: each thread of a plain `omp parallel`
+// region calls one on its share, so the compiler sees them as ordinary
+// functions (the outlined body of `omp parallel for` re-reads captured
+// pointers after every store and runs some 7% slower, measured).
+namespace {
+
+// Runs kernel(begin, end) on each thread's share of [0, n), in static
+// blocks, and returns the largest of the values the kernels return. With
+// one thread it calls the kernel directly: libgomp allocates for every
+// single-thread parallel region, and the step loop must not allocate.
+template <class Kernel>
+double for_thread_shares(long n, Kernel&& kernel) {
+  if (omp_get_max_threads() == 1) return kernel(0L, n);
+  double result = 0.0;
+#pragma omp parallel reduction(max : result)
+  {
+    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
+    result = kernel(n * t / threads, n * (t + 1) / threads);
+  }
+  return result;
+}
+
+// v += dt/2 F/m, omega += dt/2 T/I, x += dt v. Returns the largest squared
+// displacement from (x0, y0) (0 if x0 is null).
+double kick_drift_kernel(long begin, long end, double dt, double h, double hi, double hg,
+                         double* __restrict x, double* __restrict y, double* __restrict vx,
+                         double* __restrict vy, double* __restrict w,
+                         const double* __restrict fx, const double* __restrict fy,
+                         const double* __restrict tq, const double* __restrict ex,
+                         const double* __restrict ey, const double* __restrict x0,
+                         const double* __restrict y0) {
+  double disp2 = 0.0;
+  for (long i = begin; i < end; ++i) {
+    vx[i] += h * (fx[i] + ex[i]);
+    vy[i] += h * (fy[i] + ey[i]) - hg;
+    w[i] += hi * tq[i];
+    x[i] += dt * vx[i];
+    y[i] += dt * vy[i];
+    if (x0) {
+      const double dx = x[i] - x0[i], dy = y[i] - y0[i];
+      disp2 = std::max(disp2, dx * dx + dy * dy);
+    }
+  }
+  return disp2;
+}
+
+struct PairKernelArgs {
+  double d, r, band2;
+  SteppedContactLaw law;
+};
+
+// Force of pairs [begin, end) on their first particle, and the slip force.
+void pair_force_kernel(long begin, long end, const PairKernelArgs& a,
+                       const int* __restrict first, const int* __restrict partner,
+                       const double* __restrict x, const double* __restrict y,
+                       const double* __restrict vx, const double* __restrict vy,
+                       const double* __restrict w, double* __restrict xi,
+                       double* __restrict pfx, double* __restrict pfy, double* __restrict pft) {
+  const double d = a.d, d2 = d * d, r = a.r, band2 = a.band2;
+  const SteppedContactLaw law = a.law;
+  for (long k = begin; k < end; ++k) {
+    const int i = first[k], j = partner[k];
+    const double dx = x[j] - x[i], dy = y[j] - y[i];
+    const double dist2 = dx * dx + dy * dy;
+    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+    // Apart for the whole step: gap = dist - d >= (dist2 - d2) / (2 d + 2 skin)
+    // exceeds half a step of approach (<= |dv| dt / 2).
+    const double gap2 = dist2 - d2;
+    if ((gap2 > 0.0 && gap2 * gap2 >= band2 * (dvx * dvx + dvy * dvy)) || dist2 == 0.0) {
+      xi[k] = 0.0;  // not in contact: the tangential spring is released
+      pfx[k] = pfy[k] = pft[k] = 0.0;
+      continue;
+    }
+    const double dist = std::sqrt(dist2);
+    const double nx = dx / dist, ny = dy / dist;
+    const double approach = dvx * nx + dvy * ny;
+    const double vt = -dvx * ny + dvy * nx + r * (w[i] + w[j]);
+    const ContactForce cf = contact_force(law, d - dist, approach, vt, xi[k]);
+    // force on i: -F_n n + F_t t, t = (-n_y, n_x); j gets the opposite
+    pfx[k] = -cf.fn * nx - cf.ft * ny;
+    pfy[k] = -cf.fn * ny + cf.ft * nx;
+    pft[k] = cf.ft;
+  }
+}
+
+// Contact of a particle with a wall whose outward normal (from the particle
+// to the wall) is (nx, ny); t = (-ny, nx). Adds force and torque.
+inline void wall_contact(const SteppedContactLaw& law, double overlap, double nx, double ny,
+                         double vx, double vy, double omega, double r, double& xi,
+                         double& fx, double& fy, double& tq) {
+  const double approach = vx * nx + vy * ny;
+  if (overlap <= -0.5 * std::fabs(approach) * law.dt) {  // apart for the whole step
+    if (xi != 0.0) xi = 0.0;
+    return;
+  }
+  const double vt = -vx * ny + vy * nx + omega * r;
+  const ContactForce cf = contact_force(law, overlap, approach, vt, xi);
+  fx += -cf.fn * nx - cf.ft * ny;
+  fy += -cf.fn * ny + cf.ft * nx;
+  tq += r * cf.ft;
+}
+
+struct GatherKernelArgs {
+  double h, hi, hg, r, width, height, near;
+  SteppedContactLaw wall;
+};
+
+// Per particle of [begin, end): its pairs in a fixed order (own pairs by
+// partner, then the reverse index by first particle), the walls, the kick.
+void gather_kick_kernel(long begin, long end, const GatherKernelArgs& a,
+                        const int* __restrict start, const int* __restrict rev_start,
+                        const int* __restrict rev, const double* __restrict pfx,
+                        const double* __restrict pfy, const double* __restrict pft,
+                        const double* __restrict x, const double* __restrict y,
+                        double* __restrict vx, double* __restrict vy, double* __restrict w,
+                        double* __restrict fxo, double* __restrict fyo, double* __restrict tqo,
+                        const double* __restrict ex, const double* __restrict ey,
+                        double* const* xw) {
+  const double h = a.h, hi = a.hi, hg = a.hg, r = a.r, W = a.width, H = a.height;
+  const double near = a.near;
+  const SteppedContactLaw law = a.wall;
+  double* __restrict xw0 = xw[0];
+  double* __restrict xw1 = xw[1];
+  double* __restrict xw2 = xw[2];
+  double* __restrict xw3 = xw[3];
+  for (long i = begin; i < end; ++i) {
+    double fx = 0.0, fy = 0.0, ft_sum = 0.0;
+    const int own_end = start[i + 1], rev_end = rev_start[i + 1];
+    for (int k = start[i]; k < own_end; ++k) {
+      fx += pfx[k];
+      fy += pfy[k];
+      ft_sum += pft[k];
+    }
+    for (int m = rev_start[i]; m < rev_end; ++m) {
+      const int k = rev[m];
+      fx -= pfx[k];
+      fy -= pfy[k];
+      ft_sum += pft[k];
+    }
+    double tq = r * ft_sum;
+    // walls: left, right, bottom, top. Only particles within r + skin of a
+    // wall can touch it this step or have left it since the last one (and so
+    // need their history reset).
+    const double xi_ = x[i], yi = y[i];
+    if (xi_ < near || xi_ > W - near || yi < near || yi > H - near) {
+      wall_contact(law, r - xi_, -1.0, 0.0, vx[i], vy[i], w[i], r, xw0[i], fx, fy, tq);
+      wall_contact(law, xi_ + r - W, 1.0, 0.0, vx[i], vy[i], w[i], r, xw1[i], fx, fy, tq);
+      wall_contact(law, r - yi, 0.0, -1.0, vx[i], vy[i], w[i], r, xw2[i], fx, fy, tq);
+      wall_contact(law, yi + r - H, 0.0, 1.0, vx[i], vy[i], w[i], r, xw3[i], fx, fy, tq);
+    }
+    fxo[i] = fx;
+    fyo[i] = fy;
+    tqo[i] = tq;
+    vx[i] += h * (fx + ex[i]);
+    vy[i] += h * (fy + ey[i]) - hg;
+    w[i] += hi * tq;
+  }
+}
+
+}  // namespace
+
+// v += dt/2 F/m, omega += dt/2 T/I, x += dt v; track the largest
+// displacement since the last neighbour build.
+void Dem::kick_drift(Particles& p, double dt) {
+  const long n = static_cast<long>(p.size());
+  const double h = 0.5 * dt / mass_, hi = 0.5 * dt / inertia_, hg = 0.5 * dt * gravity_;
+  const bool have_ref = list_.x_ref().size() == p.size();
+  const double* x0 = have_ref ? list_.x_ref().data() : nullptr;
+  const double* y0 = have_ref ? list_.y_ref().data() : nullptr;
+  max_disp2_ = for_thread_shares(n, [&](long begin, long end) {
+    return kick_drift_kernel(begin, end, dt, h, hi, hg, p.x.data(), p.y.data(), p.vx.data(),
+                             p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
+                             p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), x0, y0);
+  });
+}
+
+// Force of every listed pair, once per pair, into per-pair storage.
+void Dem::compute_contact_forces(Particles& p, double dt) {
+  const long np = static_cast<long>(list_.pair_count());
+  pfx_.resize(np);
+  pfy_.resize(np);
+  pft_.resize(np);
+  const double d = diameter_;
+  const double reach = 2.0 * d + 4.0 * std::sqrt(list_.rebuild_displacement2());  // 2d + 2 skin
+  const PairKernelArgs args{d, radius_, 0.25 * reach * reach * dt * dt, at_step(pair_, dt)};
+  for_thread_shares(np, [&](long begin, long end) {
+    pair_force_kernel(begin, end, args, list_.firsts(), list_.partners(), p.x.data(),
+                      p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), list_.history(),
+                      pfx_.data(), pfy_.data(), pft_.data());
+    return 0.0;
+  });
+}
+
+// Per particle: pair forces in a fixed order, walls, then the second kick.
+void Dem::gather_and_kick(Particles& p, double dt) {
+  const long n = static_cast<long>(p.size());
+  // A particle moves less than skin/2 between neighbour builds, so less than
+  // the skin in one step.
+  const GatherKernelArgs args{0.5 * dt / mass_,
+                              0.5 * dt / inertia_,
+                              0.5 * dt * gravity_,
+                              radius_,
+                              box_.width,
+                              box_.height,
+                              radius_ + 2.0 * std::sqrt(list_.rebuild_displacement2()),
+                              at_step(wall_, dt)};
+  double* xw[4] = {p.xi_wall[0].data(), p.xi_wall[1].data(), p.xi_wall[2].data(),
+                   p.xi_wall[3].data()};
+  for_thread_shares(n, [&](long begin, long end) {
+    gather_kick_kernel(begin, end, args, list_.start_array(), list_.rev_start_array(),
+                       list_.rev_pairs(), pfx_.data(), pfy_.data(), pft_.data(), p.x.data(),
+                       p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(),
+                       p.fy.data(), p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), xw);
+    return 0.0;
+  });
+}
+
+double Dem::kinetic_energy(const Particles& p) const {
+  double ke = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    ke += 0.5 * mass_ * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) +
+          0.5 * inertia_ * p.omega[i] * p.omega[i];
+  return ke;
+}
+
+double Dem::potential_energy(const Particles& p) const {
+  double pe = 0.0;
+  const double d2 = diameter_ * diameter_;
+  const double* xi = list_.history();
+  for (std::size_t k = 0; k < list_.pair_count(); ++k) {
+    const int i = list_.first_of(k), j = list_.partner(k);
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    const double dist2 = dx * dx + dy * dy;
+    if (dist2 >= d2) continue;
+    const double delta = diameter_ - std::sqrt(dist2);
+    pe += 0.5 * pair_.kn * delta * delta + 0.5 * pair_.kt * xi[k] * xi[k];
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    pe += mass_ * gravity_ * p.y[i];
+    const double ov[4] = {radius_ - p.x[i], p.x[i] + radius_ - box_.width, radius_ - p.y[i],
+                          p.y[i] + radius_ - box_.height};
+    for (int wl = 0; wl < 4; ++wl)
+      if (ov[wl] > 0.0)
+        pe += 0.5 * wall_.kn * ov[wl] * ov[wl] + 0.5 * wall_.kt * p.xi_wall[wl][i] * p.xi_wall[wl][i];
+  }
+  return pe;
+}
+
+double Dem::max_overlap(const Particles& p) const {
+  // the closest listed pair, by squared distance (one sqrt at the end)
+  double closest2 = diameter_ * diameter_;
+  for (std::size_t k = 0; k < list_.pair_count(); ++k) {
+    const int i = list_.first_of(k), j = list_.partner(k);
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    closest2 = std::min(closest2, dx * dx + dy * dy);
+  }
+  double worst = diameter_ - std::sqrt(closest2);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    worst = std::max({worst, radius_ - p.x[i], p.x[i] + radius_ - box_.width, radius_ - p.y[i],
+                      p.y[i] + radius_ - box_.height});
+  return worst;
+}
+
+void Dem::contacts_per_particle(const Particles& p, std::vector<int>& out) const {
+  out.assign(p.size(), 0);
+  const double d2 = diameter_ * diameter_;
+  for (std::size_t k = 0; k < list_.pair_count(); ++k) {
+    const int i = list_.first_of(k), j = list_.partner(k);
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    if (dx * dx + dy * dy < d2) {
+      ++out[i];
+      ++out[j];
+    }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    out[i] += (p.x[i] < radius_) + (p.x[i] + radius_ > box_.width) + (p.y[i] < radius_) +
+              (p.y[i] + radius_ > box_.height);
+}
+
+}  // namespace bubblebed

@@ -1,0 +1,256 @@
+#include "solver/run/simulation.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <exception>
+#include <cmath>
+#include <sstream>
+
+#include "solver/util/byte_stream.hpp"
+#include "solver/run/checkpoint.hpp"
+
+namespace bubblebed {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+ConvectionScheme convection_from_name(const std::string& name) {
+  if (name == "hybrid") return ConvectionScheme::Hybrid;
+  if (name == "upwind") return ConvectionScheme::Upwind;
+  if (name == "van_leer") return ConvectionScheme::VanLeer;
+  return ConvectionScheme::PowerLaw;  // validated in Case
+}
+
+// Largest overlap a guard allows, in d_p.
+constexpr double kMaxOverlapFraction = 0.1;
+
+}  // namespace
+
+GasParameters gas_parameters(const Case& c) {
+  GasParameters g;
+  g.density = c.gas_density;
+  g.viscosity = c.gas_viscosity;
+  g.gravity = c.gravity;
+  g.boundaries.bottom = {BoundaryType::VelocityInlet, c.inlet_velocity};
+  g.convection = convection_from_name(c.gas_convection);
+  g.mass_tolerance = c.gas_mass_tolerance;
+  g.max_outer_iterations = c.gas_max_outer_iterations;
+  return g;
+}
+
+CouplingParameters coupling_parameters(const Case& c) {
+  CouplingParameters p;
+  p.scheme = coupling_scheme_from_name(c.coupling);
+  p.diameter = c.particle_diameter;
+  p.gas_density = c.gas_density;
+  p.gas_viscosity = c.gas_viscosity;
+  p.depth = c.domain_depth * c.particle_diameter;
+  p.porosity_min = c.porosity_min;
+  p.smoothing_length = c.kernel_length * c.particle_diameter;
+  p.lambda = c.kernel_lambda;
+  p.local_porosity_interval = c.local_porosity_interval;
+  return p;
+}
+
+Simulation::Simulation(const Case& c, Particles packed)
+    : case_(c),
+      derived_(derive(c)),
+      grid_(c.grid_nx, c.grid_ny, c.domain_width, c.domain_height),
+      particles_(std::move(packed)),
+      dem_(c, particles_.size()),
+      gas_(grid_, gas_parameters(c)),
+      coupling_(grid_, c.domain_width, c.domain_height, coupling_parameters(c),
+                particles_.size()) {
+  for (auto* v : particles_.coupling_arrays()) v->assign(particles_.size(), 0.0);
+  gas_.set_hydrostatic_pressure();
+  // the state at t = 0: the bed's porosity and the forces of the first step
+  coupling_.update_gas_sources(particles_, gas_);
+  eps_previous_ = coupling_.porosity();
+  coupling_.update_particle_forces(particles_, gas_, 0);
+}
+
+void Simulation::step() {
+  const auto t0 = Clock::now();
+  // eqs (12)-(13): the DEM substeps with the gas forces held
+  for (int s = 0; s < derived_.dem_substeps; ++s) dem_.step(particles_, derived_.dem_substep);
+  const auto t1 = Clock::now();
+  // eqs (6)-(8), (11): grid porosity, beta and v_p on the faces
+  coupling_.update_gas_sources(particles_, gas_);
+  const auto t2 = Clock::now();
+  // eqs (9)-(10): SIMPLER with d eps/dt from the last step's porosity, one
+  // thread; beside it (the positions are final) the kernel sum of eqs
+  // (1)-(3) on the other thread, joined by this one when the gas is done
+  const GasStepInput gas_input{coupling_.porosity(),   eps_previous_,         coupling_.beta_x(),
+                               coupling_.beta_y(),     coupling_.particle_u(), coupling_.particle_v(),
+                               case_.cfd_dt};
+  double gas_seconds = 0.0;
+  if (omp_get_max_threads() > 1 && coupling_.prepare_local_porosity(particles_, steps_ + 1)) {
+    std::exception_ptr failure;
+#pragma omp parallel num_threads(2)
+    {
+      if (omp_get_thread_num() == 0) {
+        try {
+          gas_report_ = gas_.step(gas_input);
+        } catch (...) {
+          failure = std::current_exception();
+        }
+        gas_seconds = seconds(t2, Clock::now());
+      }
+      coupling_.local_porosity_work();
+    }
+    if (failure) std::rethrow_exception(failure);
+  } else {
+    gas_report_ = gas_.step(gas_input);
+    gas_seconds = seconds(t2, Clock::now());
+  }
+  eps_previous_ = coupling_.porosity();
+  const auto t3 = Clock::now();
+  ++steps_;
+  // eqs (1)-(5), (12): the forces on the particles for the next step
+  coupling_.update_particle_forces(particles_, gas_, steps_);
+  const auto t4 = Clock::now();
+  times_.dem = seconds(t0, t1);
+  times_.gas = gas_seconds;
+  // the kernel sum's time not hidden behind the gas step
+  times_.local_porosity = seconds(t2, t3) - gas_seconds + coupling_.local_porosity_seconds();
+  times_.grid_porosity = seconds(t1, t2) + seconds(t3, t4) - coupling_.local_porosity_seconds();
+  check_guards();
+}
+
+void Simulation::fail(const std::string& what) const {
+  std::ostringstream msg;
+  msg << what << " at t = " << time() << " s (step " << steps_ << ")";
+  throw StabilityError(msg.str());
+}
+
+// The numerical-stability guards: NaN/Inf, a particle outside the domain,
+// an overlap above 10% of d_p, a gas CFL number above 1, SIMPLER not
+// converging.
+void Simulation::check_guards() const {
+  if (!gas_report_.converged) {
+    std::ostringstream m;
+    m << "SIMPLER did not converge in " << gas_report_.outer_iterations
+      << " outer iterations (mass residual " << gas_report_.mass_residual << " > "
+      << case_.gas_mass_tolerance << ", gas_mass_tolerance)";
+    fail(m.str());
+  }
+  double cfl = 0.0;
+  const XFaceField& u = gas_.u();
+  const YFaceField& v = gas_.v();
+  for (std::size_t k = 0; k < u.size(); ++k) {
+    if (!std::isfinite(u[k]))
+      fail("non-finite gas velocity u at x-face (" + std::to_string(k % u.ni()) + ", " +
+           std::to_string(k / u.ni()) + ")");
+    cfl = std::max(cfl, std::abs(u[k]) / grid_.dx);
+  }
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!std::isfinite(v[k]))
+      fail("non-finite gas velocity v at y-face (" + std::to_string(k % v.ni()) + ", " +
+           std::to_string(k / v.ni()) + ")");
+    cfl = std::max(cfl, std::abs(v[k]) / grid_.dy);
+  }
+  for (std::size_t k = 0; k < gas_.p().size(); ++k)
+    if (!std::isfinite(gas_.p()[k])) fail("non-finite gas pressure");
+  cfl *= case_.cfd_dt;
+  if (!(cfl <= 1.0)) {
+    std::ostringstream m;
+    m << "gas CFL number " << cfl << " above 1";
+    fail(m.str());
+  }
+  const Particles& p = particles_;
+  const double w = case_.domain_width, h = case_.domain_height;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!std::isfinite(p.vx[i] + p.vy[i] + p.omega[i] + p.fx_ext[i] + p.fy_ext[i])) {
+      std::ostringstream m;
+      m << "non-finite velocity or gas force of particle " << p.id[i] << " (at (" << p.x[i]
+        << ", " << p.y[i] << ") m, v = (" << p.vx[i] << ", " << p.vy[i] << ") m/s, gas force ("
+        << p.fx_ext[i] << ", " << p.fy_ext[i] << ") N, local porosity " << p.local_porosity[i]
+        << ")";
+      fail(m.str());
+    }
+    if (!(p.x[i] >= 0.0 && p.x[i] <= w && p.y[i] >= 0.0 && p.y[i] <= h)) {
+      std::ostringstream m;
+      m << "particle " << p.id[i] << " outside the domain at (" << p.x[i] << ", " << p.y[i]
+        << ") m";
+      fail(m.str());
+    }
+  }
+  const double overlap = dem_.max_overlap(p) / case_.particle_diameter;
+  if (!(overlap <= kMaxOverlapFraction)) {
+    std::ostringstream m;
+    m << "particle overlap " << 100.0 * overlap << "% of d_p above " << 100 * kMaxOverlapFraction
+      << "%";
+    fail(m.str());
+  }
+}
+
+namespace {
+
+// The gas state in the payload, the same list for writing (ByteWriter) and
+// reading (ByteReader).
+template <class Stream, class State>
+void transfer_gas_state(Stream& io, State& s) {
+  const auto field = [&](auto& f) { io.array(f.data(), f.size()); };
+  field(s.u);
+  field(s.u_old);
+  field(s.v);
+  field(s.v_old);
+  field(s.p);
+  field(s.p_old);
+  field(s.eps_old);
+  io.value(s.dt_old);
+  io.value(s.steps);
+  io.value(s.steps_since_reset);
+  io.value(s.pressure_mean);
+  io.vector(s.pressure.diag);
+  io.vector(s.pressure.off);
+  io.vector(s.pressure.coupling);
+  io.value(s.pressure.stale);
+}
+
+}  // namespace
+
+// The payload after the particle state: the grid, the step count, the
+// porosity of the last step, the local porosity and drag, the gas state.
+void Simulation::save(const std::string& path) const {
+  ByteWriter w;
+  w.put(static_cast<std::int32_t>(grid_.nx));
+  w.put(static_cast<std::int32_t>(grid_.ny));
+  w.put(static_cast<std::int64_t>(steps_));
+  w.put_array(eps_previous_.data(), eps_previous_.size());
+  for (const auto* a : particles_.coupling_arrays()) w.put_vector(*a);
+  GasSolver::State s = gas_.state();
+  transfer_gas_state(w, s);
+  write_checkpoint(path, case_, particles_, dem_, {time(), dem_.step_count()}, w.bytes());
+}
+
+void Simulation::load(const std::string& path) {
+  std::string payload;
+  read_checkpoint(path, case_, particles_, dem_, &payload);
+  if (payload.empty())
+    throw std::runtime_error("checkpoint " + path + " holds a packing, not a run");
+  ByteReader r(payload);
+  const int nx = r.get<std::int32_t>(), ny = r.get<std::int32_t>();
+  if (nx != grid_.nx || ny != grid_.ny) {
+    std::ostringstream m;
+    m << "checkpoint " << path << " was made on a " << nx << " x " << ny << " grid, the case has "
+      << grid_.nx << " x " << grid_.ny << " (grid_nx, grid_ny)";
+    throw std::runtime_error(m.str());
+  }
+  steps_ = r.get<std::int64_t>();
+  r.get_array(eps_previous_.data(), eps_previous_.size());
+  for (auto* a : particles_.coupling_arrays()) {
+    r.get_vector(*a);
+    if (a->size() != particles_.size()) throw std::runtime_error("checkpoint payload: bad size");
+  }
+  GasSolver::State s = gas_.state();
+  transfer_gas_state(r, s);
+  if (!r.at_end()) throw std::runtime_error("checkpoint " + path + ": trailing payload bytes");
+  gas_.restore(s);  // the gas sources are recomputed by the next step from this state
+}
+
+}  // namespace bubblebed

@@ -1,0 +1,16 @@
+# bubblebed_app_tests: the command line (app/), parsed and run end to end.
+# `bubblebed run` can draw frames: the glX shim and exported symbols as for
+# the app (render/glx_shim.cpp); the interrupt test starts the app itself.
+include(GoogleTest)
+file(GLOB BUBBLEBED_APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(bubblebed_app_tests ${BUBBLEBED_APP_TEST_SOURCES})
+target_link_libraries(bubblebed_app_tests PRIVATE bubblebed_glx_shim bubblebed_cli GTest::gtest_main)
+set_target_properties(bubblebed_app_tests PROPERTIES ENABLE_EXPORTS ON)
+target_compile_definitions(bubblebed_app_tests PRIVATE
+  BUBBLEBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BUBBLEBED_APP="$<TARGET_FILE:bubblebed>")
+add_dependencies(bubblebed_app_tests bubblebed)
+gtest_discover_tests(bubblebed_app_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600)

@@ -1,0 +1,177 @@
+// `bubblebed analyze RUN_DIR` (app/analyze_command.hpp): a synthetic run
+// directory of sines gives their known frequency and cycles; short runs and
+// bad files are reported, not passed over.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#include "app/analyze_command.hpp"
+
+using namespace bubblebed;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// A scratch run directory (per process: test runs may overlap), removed at
+// the end of the test.
+struct RunDir {
+  fs::path path;
+  explicit RunDir(const std::string& name)
+      : path(fs::temp_directory_path() /
+             ("bubblebed_analyze_" + name + "_" + std::to_string(getpid()))) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~RunDir() { fs::remove_all(path); }
+  void write(const std::string& file, const std::string& text) const {
+    std::ofstream(path / file) << text;
+  }
+};
+
+// Known signals: solids fraction 0.3 + 0.2 sin(2 pi 2.75 t), pressure
+// 900 + 150 sin(2 pi 2.3 t) Pa, bed heights 0.12 + 0.02 sin(2 pi 2.5 t) m,
+// sampled every 1 ms up to end_time; columns in a shuffled order with an
+// extra one, to be read by name.
+std::string diagnostics(double end_time) {
+  std::ostringstream out;
+  out << "t_s,kinetic_energy_J,pressure_45mm_Pa,solids_fraction_45mm,bed_height_top_m,"
+         "bed_height_p99_m,bed_height_profile_m\n";
+  char row[256];
+  for (int i = 0; i * 1e-3 <= end_time + 1e-9; ++i) {
+    const double t = i * 1e-3;
+    const double h = 0.12 + 0.02 * std::sin(2.0 * M_PI * 2.5 * t);
+    std::snprintf(row, sizeof row, "%.3f,1e-6,%.9g,%.9g,%.9g,%.9g,%.9g\n", t,
+                  900.0 + 150.0 * std::sin(2.0 * M_PI * 2.3 * t),
+                  0.3 + 0.2 * std::sin(2.0 * M_PI * 2.75 * t), h + 0.004, h, h - 0.003);
+    out << row;
+  }
+  return out.str();
+}
+
+const char* const kCaseToml =
+    "# resolved case\ncoupling = \"decoupled\"   # model\ninlet_velocity = 0.9\nend_time = 6\n";
+
+// The value of (signal, quantity, source) in an analysis.csv text.
+double csv_value(const std::string& csv, const std::string& signal, const std::string& quantity,
+                 const std::string& source) {
+  const std::string key = signal + "," + quantity + "," + source + ",";
+  const auto at = csv.find(key);
+  if (at == std::string::npos) return NAN;
+  return std::strtod(csv.c_str() + at + key.size(), nullptr);
+}
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+Outcome analyze(const RunDir& dir) {
+  std::ostringstream out, err;
+  const int code = analyze_command(dir.path.string(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+}  // namespace
+
+TEST(AnalyzeCommand, SyntheticRunGivesTheKnownFigures) {
+  const RunDir dir("synthetic");
+  dir.write("case.toml", kCaseToml);
+  dir.write("diagnostics.csv", diagnostics(6.0));
+  const Outcome o = analyze(dir);
+  std::printf("%s", o.out.c_str());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_TRUE(fs::exists(dir.path / "analysis.md"));
+  EXPECT_TRUE(fs::exists(dir.path / "analysis_spectra.csv"));
+  // stdout: the table (as analysis.md), then the plots written
+  EXPECT_EQ(o.out.rfind(read_text(dir.path / "analysis.md"), 0), 0u);
+  for (const char* png : {"bed_height.png", "solids_fraction.png", "relative_pressure.png",
+                          "pressure_spectrum.png"})
+    EXPECT_TRUE(fs::exists(dir.path / png)) << png;
+  EXPECT_NE(o.out.find("coupling = decoupled"), std::string::npos);
+  EXPECT_EQ(o.out.find("Notes:"), std::string::npos) << "complete windows need no notes";
+  const std::string csv = read_text(dir.path / "analysis.csv");
+  // Frequencies within 1%; cycles f T within 0.05; range 2A; relative mean 0.
+  EXPECT_NEAR(csv_value(csv, "solids_fraction_45mm", "dominant_frequency", "run"), 2.75, 0.0275);
+  EXPECT_NEAR(csv_value(csv, "solids_fraction_45mm", "cycles", "run"), 5.5, 0.05);
+  // the run's signals pass the 20 ms moving average (21 samples at 1 ms):
+  // a sine of f keeps sin(21 pi f dt) / (21 sin(pi f dt)) of its amplitude
+  const auto box_gain = [](double f) {
+    return std::sin(21 * M_PI * f * 1e-3) / (21 * std::sin(M_PI * f * 1e-3));
+  };
+  EXPECT_NEAR(csv_value(csv, "solids_fraction_45mm", "range", "run"), 0.4 * box_gain(2.75), 1e-4);
+  EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "dominant_frequency", "run"), 2.3, 0.023);
+  EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "cycles", "run"), 6.9, 0.05);
+  EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "mean", "run"), 0.0, 1e-9);
+  EXPECT_NEAR(csv_value(csv, "relative_pressure_45mm", "range", "run"), 300.0 * box_gain(2.3), 0.1);
+  EXPECT_NEAR(csv_value(csv, "bed_height_p99", "cycles", "run"), 5.0, 0.05);
+  EXPECT_NEAR(csv_value(csv, "bed_height_top", "mean", "run") -
+                  csv_value(csv, "bed_height_profile", "mean", "run"), 0.007, 1e-8);
+  // The experiment is computed by the same code: its extremes as in the file.
+  EXPECT_DOUBLE_EQ(csv_value(csv, "solids_fraction_45mm", "min", "experiment"), 0.13458);
+  EXPECT_NE(csv.find("bed_height_p99,cycles,paper_experiment,about 5.5 in 2-4 s,text"),
+            std::string::npos);
+}
+
+TEST(AnalyzeCommand, ShortRunsReportIncompleteAndMissingWindows) {
+  const RunDir dir("short");
+  dir.write("case.toml", kCaseToml);
+  dir.write("diagnostics.csv", diagnostics(3.5));
+  Outcome o = analyze(dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("solids fraction at 45 mm, window 2-4 s incomplete: data cover "
+                       "2.000-3.500 s"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("relative pressure at 45 mm, window 3-6 s incomplete"), std::string::npos);
+  EXPECT_NE(o.out.find("before end_time = 6 s"), std::string::npos);
+  EXPECT_NE(o.err.find("warning:"), std::string::npos);
+
+  dir.write("diagnostics.csv", diagnostics(1.5));
+  o = analyze(dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("window 2-4 s missing"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("window 3-6 s missing"), std::string::npos);
+  const std::string csv = read_text(dir.path / "analysis.csv");
+  EXPECT_NE(csv.find("solids_fraction_45mm,coverage,run,missing,"), std::string::npos);
+}
+
+TEST(AnalyzeCommand, MissingOrMalformedFilesAreErrorsNamingTheFile) {
+  const RunDir dir("bad");
+  Outcome o = analyze(dir);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("case.toml"), std::string::npos) << o.err;
+
+  dir.write("case.toml", kCaseToml);
+  o = analyze(dir);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("diagnostics.csv"), std::string::npos) << o.err;
+
+  dir.write("diagnostics.csv", "t_s,solids_fraction_45mm,bed_height_p99_m\n0,0.3,0.1\n");
+  o = analyze(dir);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("diagnostics.csv: no column 'pressure_45mm_Pa'"), std::string::npos)
+      << o.err;
+
+  dir.write("diagnostics.csv", diagnostics(0.01) + "0.011,1e-6,900,0.3,0.1\n");
+  o = analyze(dir);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("diagnostics.csv:13: 5 fields"), std::string::npos) << o.err;
+
+  dir.write("case.toml", "coupling \"decoupled\"\n");
+  o = analyze(dir);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("case.toml:1: expected key = value"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir.path / "analysis.md"));
+}

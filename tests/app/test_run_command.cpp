@@ -1,0 +1,141 @@
+// `bubblebed run` end to end on a small bed (100 particles, 0.02 m wide):
+// the run directory, the refusal to overwrite a run, restart, and the
+// stability guards: a guard stops the run with a message naming the
+// quantity, the time and the step, exit code 3, and the last checkpoint
+// is kept unchanged.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+
+using namespace bubblebed;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+Outcome bubblebed_cli(std::vector<std::string> args) {
+  const std::vector<std::string> small = {
+      "--domain_width", "0.02", "--particle_count", "100", "--grid_nx", "4",
+      "--pack_file", "small_run/packed.bbck", "--run_dir", "small_run/run", "--threads", "1"};
+  args.insert(args.end(), small.begin(), small.end());
+  args.insert(args.begin(), "bubblebed");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string file_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+TEST(RunCommand, WritesTheRunDirectoryRestartsAndGuardsStopIt) {
+  fs::remove_all("small_run");
+  const Outcome first = bubblebed_cli({"run", "--end_time", "0.004", "--checkpoint_interval", "0.002"});
+  ASSERT_EQ(first.code, 0) << first.err;
+  for (const char* f : {"case.toml", "diagnostics.csv", "checkpoint.bbck", "summary.txt"})
+    EXPECT_TRUE(fs::exists(fs::path("small_run/run") / f)) << f;
+  // the resolved case holds every parameter, defaults included
+  const std::string toml = file_bytes("small_run/run/case.toml");
+  for (const char* key : {"kernel_lambda = 1.12", "coupling = \"decoupled\"", "grid_nx = 4"})
+    EXPECT_NE(toml.find(key), std::string::npos) << key;
+  // 0.004 s at 1 ms: rows t = 0 .. 0.004
+  std::ifstream diag("small_run/run/diagnostics.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(diag, line)) ++rows;
+  EXPECT_EQ(rows, 5);
+
+  // a second run into the same directory is refused
+  const Outcome again = bubblebed_cli({"run", "--end_time", "0.004"});
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("--restart"), std::string::npos) << again.err;
+
+  // restart to 0.006 s: the rows continue
+  const Outcome more = bubblebed_cli({"run", "--restart", "--end_time", "0.006"});
+  ASSERT_EQ(more.code, 0) << more.err;
+  std::ifstream diag2("small_run/run/diagnostics.csv");
+  rows = -1;
+  while (std::getline(diag2, line)) ++rows;
+  EXPECT_EQ(rows, 7);
+
+  // restart with an inlet of 200 m/s: the gas CFL number exceeds 1 in the
+  // first step; the run stops, names it, and keeps the checkpoint of 0.006 s
+  const std::string before = file_bytes("small_run/run/checkpoint.bbck");
+  const Outcome blow = bubblebed_cli({"run", "--restart", "--end_time", "0.01", "--inlet_velocity", "200"});
+  EXPECT_EQ(blow.code, 3);
+  for (const char* part : {"gas CFL number", "above 1", "t = 0.00605 s", "step 121", "is kept"})
+    EXPECT_NE(blow.err.find(part), std::string::npos) << "\"" << blow.err << "\" lacks " << part;
+  EXPECT_EQ(file_bytes("small_run/run/checkpoint.bbck"), before);
+
+  // SIMPLER not converging is a guard too
+  const Outcome simpler = bubblebed_cli({"run", "--restart", "--end_time", "0.01",
+                                         "--gas_max_outer_iterations", "1", "--gas_mass_tolerance", "1e-14"});
+  EXPECT_EQ(simpler.code, 3);
+  EXPECT_NE(simpler.err.find("SIMPLER did not converge"), std::string::npos) << simpler.err;
+}
+
+TEST(RunCommand, BadRunOptionsAreRejected) {
+  for (const auto& bad : std::vector<std::vector<std::string>>{
+           {"run", "--coupling", "both"},
+           {"run", "--end_time", "0"},
+           {"run", "--grid_nx", "100"},
+           {"run", "--local_porosity_interval", "0"},
+           {"run", "--probe_height", "0.6"}}) {
+    const Outcome o = bubblebed_cli(bad);
+    EXPECT_EQ(o.code, 2) << bad[1];
+    EXPECT_NE(o.err.find(bad[1].substr(2)), std::string::npos) << o.err;
+  }
+}
+
+TEST(RunCommand, InterruptSavesTheStateAndRestartContinues) {
+  fs::remove_all("small_run");
+  ASSERT_EQ(bubblebed_cli({"pack"}).code, 0);
+  // the app in a process of its own (a fork of this multi-threaded test
+  // process could not safely start OpenMP or Mesa threads)
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const char* argv[] = {BUBBLEBED_APP, "run", "--end_time", "100", "--domain_width", "0.02",
+                          "--particle_count", "100", "--grid_nx", "4", "--pack_file",
+                          "small_run/packed.bbck", "--run_dir", "small_run/run", "--threads", "1",
+                          nullptr};
+    freopen("/dev/null", "w", stdout);
+    freopen("/dev/null", "w", stderr);
+    execv(BUBBLEBED_APP, const_cast<char* const*>(argv));
+    _exit(127);
+  }
+  // let it run a while, then interrupt it as Ctrl-C would
+  for (int k = 0; k < 100 && !fs::exists("small_run/run/diagnostics.csv"); ++k) usleep(50000);
+  usleep(500000);
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  ASSERT_TRUE(fs::exists("small_run/run/checkpoint.bbck"));
+  const Outcome more = bubblebed_cli({"run", "--restart", "--end_time", "0.002"});
+  // the interrupted run got past 2 ms or not: either it continues or it is
+  // already there; both end in a complete run directory with exit 0
+  EXPECT_EQ(more.code, 0) << more.err;
+}

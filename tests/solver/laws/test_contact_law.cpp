@@ -1,0 +1,167 @@
+// The linear spring-dashpot contact law (contact_law.hpp) as pure functions,
+// against the closed-form solution of the damped linear oscillator
+//   m x'' + eta x' + k x = 0,  x(0) = 0, x'(0) = v0:
+//   x(t) = v0/w_d exp(-eta t / 2m) sin(w_d t),  w_d = sqrt(k/m - (eta/2m)^2),
+// which leaves contact (x = 0 again) at t_c = pi / w_d with velocity
+// -v0 exp(-eta t_c / 2m), so e = exp(-eta pi / (2 m w_d)).
+// Plus the Coulomb limit of the Cundall-Strack tangential spring and the
+// force signs of the engine (dem.cpp) for a pair and a wall.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "solver/config/case.hpp"
+#include "solver/laws/contact_law.hpp"
+#include "solver/dem/dem.hpp"
+#include "solver/dem/particles.hpp"
+
+using namespace bubblebed;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Default Case numbers, written out here: d = 1.545 mm, rho = 1150 kg/m3,
+// k_n = 200 N/m; sphere mass m = rho pi d^3 / 6, pair m_eff = m / 2.
+const double kMass = 1150.0 * kPi * 1.545e-3 * 1.545e-3 * 1.545e-3 / 6.0;
+const double kPairMass = 0.5 * kMass;
+const double kKn = 200.0;
+
+// e of the damped oscillator above, from eta directly (independent of the
+// zeta formulas in contact_law.hpp).
+double oscillator_restitution(double k, double eta, double m) {
+  const double wd = std::sqrt(k / m - (eta / (2.0 * m)) * (eta / (2.0 * m)));
+  return std::exp(-eta * kPi / (2.0 * m * wd));
+}
+
+int index_of(const Particles& p, int id) {
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.id[i] == id) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
+// eta_n = normal_damping(e) gives a damped oscillator whose restitution is e,
+// and restitution_from_damping inverts it; e = 1 is undamped (eta = 0).
+TEST(ContactLaw, DampingRoundTripsRestitution) {
+  for (double e : {0.5, 0.9, 0.99, 1.0}) {
+    SCOPED_TRACE(e);
+    const double eta = normal_damping(kKn, e, kPairMass);
+    EXPECT_GE(eta, 0.0);
+    EXPECT_NEAR(oscillator_restitution(kKn, eta, kPairMass), e, 1e-12);
+    EXPECT_NEAR(restitution_from_damping(kKn, eta, kPairMass), e, 1e-12);
+  }
+  EXPECT_EQ(normal_damping(kKn, 1.0, kPairMass), 0.0);
+}
+
+// Undamped: half a period of the spring, t_c = pi sqrt(m_eff / k).
+// Damped: t_c = pi / w_d, which with eta from e is sqrt(pi^2 + ln^2 e) sqrt(m_eff / k).
+TEST(ContactLaw, ContactTimeIsHalfPeriod) {
+  EXPECT_NEAR(contact_time(kKn, 0.0, kPairMass), kPi * std::sqrt(kPairMass / kKn),
+              1e-12 * kPi * std::sqrt(kPairMass / kKn));
+  for (double e : {0.5, 0.9, 0.99}) {
+    SCOPED_TRACE(e);
+    const double eta = normal_damping(kKn, e, kMass);
+    const double expected = std::sqrt(kPi * kPi + std::log(e) * std::log(e)) * std::sqrt(kMass / kKn);
+    EXPECT_NEAR(contact_time(kKn, eta, kMass), expected, 1e-12 * expected);
+  }
+}
+
+// Coulomb: |F_t| <= f |F_n| always. While sticking, F_t = -k_t xi - eta_t v_t
+// with xi advanced by v_t dt; when the trial force exceeds the limit, F_t is
+// f |F_n| against the trial force and xi is reset so that the spring-dashpot
+// gives exactly that force.
+TEST(ContactLaw, CoulombLimitAndSlidingResetsSpring) {
+  const SpringDashpot law = make_spring_dashpot(kKn, 0.9, kPairMass, 2.0 / 7.0, 0.5, 0.3);
+  const double dt = 1e-5;
+  int sliding = 0, sticking = 0;
+  for (double overlap : {1e-7, 1e-6, 3e-5})
+    for (double approach : {-0.2, 0.0, 0.2})
+      for (double vt : {-1.0, -1e-3, 0.0, 1e-3, 1.0})
+        for (double xi0 : {-2e-5, 0.0, 1e-7, 2e-5}) {
+          double xi = xi0;
+          const ContactForce cf = contact_force(law, overlap, approach, vt, dt, xi);
+          const double limit = law.friction * std::fabs(cf.fn);
+          const double trial = -law.kt * (xi0 + vt * dt) - law.eta_t * vt;
+          EXPECT_LE(std::fabs(cf.ft), limit * (1.0 + 1e-12));
+          if (std::fabs(trial) > limit) {
+            ++sliding;
+            EXPECT_NEAR(cf.ft, std::copysign(limit, trial), 1e-12 * limit);
+            EXPECT_NEAR(-law.kt * xi - law.eta_t * vt, cf.ft, 1e-9 * limit);
+          } else {
+            ++sticking;
+            EXPECT_DOUBLE_EQ(cf.ft, trial);
+            EXPECT_DOUBLE_EQ(xi, xi0 + vt * dt);
+          }
+        }
+  EXPECT_GT(sliding, 0);
+  EXPECT_GT(sticking, 0);
+}
+
+// F_n = k_n delta + eta_n d(delta)/dt: a closing approach pushes harder, an
+// opening one less; a slip v_t > 0 from a relaxed spring gives F_t < 0.
+TEST(ContactLaw, ForceSigns) {
+  const SpringDashpot law = make_spring_dashpot(kKn, 0.9, kPairMass, 2.0 / 7.0, 0.5, 0.3);
+  const double delta = 1e-5, dt = 1e-5;
+  double xi = 0.0;
+  const double f_rest = contact_force(law, delta, 0.0, 0.0, dt, xi).fn;
+  const double f_closing = contact_force(law, delta, 0.1, 0.0, dt, xi).fn;
+  const double f_opening = contact_force(law, delta, -0.1, 0.0, dt, xi).fn;
+  const double h0 = 0.5 * dt / kPairMass;
+  EXPECT_DOUBLE_EQ(f_rest, kKn * delta - law.eta_n * h0 * kKn * delta / (1.0 + h0 * law.eta_n));
+  EXPECT_GT(law.eta_n, 0.0);
+  // semi-implicit dashpot: eta * rate, rate = (v - h k delta) / (1 + h eta), h = dt / 2 m_eff
+  const double h = 0.5 * dt / kPairMass;
+  EXPECT_NEAR(f_closing - f_rest, law.eta_n * 0.1 / (1.0 + h * law.eta_n), 1e-12 * f_rest);
+  EXPECT_LT(f_opening, f_rest);
+  xi = 0.0;
+  EXPECT_LT(contact_force(law, delta, 0.0, 1e-3, dt, xi).ft, 0.0);
+  xi = 0.0;
+  EXPECT_GT(contact_force(law, delta, 0.0, -1e-3, dt, xi).ft, 0.0);
+}
+
+// The engine applies those forces with the right signs: two overlapping
+// particles closing at v_rel are pushed apart by k_n delta + eta_n rate
+// (eta_n of m_eff = m/2), and a particle pressed into the floor is pushed up
+// by k_n delta + eta_n rate (eta_n of m_eff = m), where rate is the
+// semi-implicit end-of-step approach rate (v - h k delta) / (1 + h eta),
+// h = dt / (2 m_eff). Velocities in the force are the half-step ones, which
+// equal the initial ones when the old forces are zero.
+TEST(ContactLaw, EngineForcesPushApart) {
+  Case c;
+  c.gravity = 0.0;
+  c.domain_width = c.domain_height = 0.02;
+  const double d = c.particle_diameter, r = 0.5 * d, dt = 1e-9;
+  {
+    Dem dem(c, 2);
+    Particles p;
+    p.resize(2);
+    p.x = {0.01 - 0.5 * d + 5e-6, 0.01 + 0.5 * d - 5e-6};
+    p.y = {0.01, 0.01};
+    p.vx = {0.1, -0.1};
+    dem.step(p, dt);
+    const int a = index_of(p, 0), b = index_of(p, 1);
+    const double delta = d - (p.x[b] - p.x[a]);
+    const double eta = normal_damping(kKn, c.restitution, kPairMass), h = 0.5 * dt / kPairMass;
+    const double fn = kKn * delta + eta * (0.2 - h * kKn * delta) / (1.0 + h * eta);
+    EXPECT_GT(delta, 0.0);
+    EXPECT_NEAR(p.fx[a], -fn, 1e-9 * fn);
+    EXPECT_NEAR(p.fx[b], fn, 1e-9 * fn);
+    EXPECT_NEAR(p.fy[a], 0.0, 1e-12 * fn);
+  }
+  {
+    Dem dem(c, 1);
+    Particles p;
+    p.resize(1);
+    p.x = {0.01};
+    p.y = {r - 5e-6};
+    p.vy = {-0.1};
+    dem.step(p, dt);
+    const double delta = r - p.y[0];
+    const double eta = normal_damping(kKn, c.restitution, kMass), h = 0.5 * dt / kMass;
+    const double fn = kKn * delta + eta * (0.1 - h * kKn * delta) / (1.0 + h * eta);
+    EXPECT_NEAR(p.fy[0], fn, 1e-9 * fn);
+    EXPECT_NEAR(p.fx[0], 0.0, 1e-12 * fn);
+  }
+}
