@@ -16,7 +16,8 @@ namespace bubblebed {
 
 int bench_dem_command(const Case& c, long steps, int repeats, std::ostream& out,
                       std::ostream& err) {
-  const double dt = derive(c).dem_substep;
+  const ModuleParameters m = module_parameters(c);
+  const double dt = m.derived.dem_substep;
   const int max_threads = omp_get_num_procs();
   out << "bench dem: settled bed of " << c.particle_count << " particles, " << repeats
       << " x " << steps << " steps of " << dt << " s per thread count (Release build: "
@@ -33,8 +34,8 @@ int bench_dem_command(const Case& c, long steps, int repeats, std::ostream& out,
     }
     omp_set_num_threads(threads);
     Particles p;
-    Dem dem(c, c.particle_count);
-    load_or_pack(c, p, dem, out, err);
+    Dem dem(m.dem, c.particle_count);
+    load_or_pack(c, m, p, dem, out, err);
     for (int s = 0; s < 200; ++s) dem.step(p, dt);  // warm-up
     const std::size_t builds0 = dem.neighbours().builds();
     std::vector<double> ns;  // per particle-step, one per repeat

@@ -2,12 +2,28 @@
 
 #include "solver/config/case_fields.hpp"
 #include "app/default_case.hpp"
+#include "render/output_fields.hpp"
+#include "render/scenes.hpp"
 
 namespace bubblebed {
 
+namespace {
+
+// The names of render's vocabulary, from its tables, after the help text.
+std::string render_names(const std::string& option) {
+  if (option == "output_fields") return " " + render::output_field_names();
+  if (option == "frame_scenes") return " " + names_of(render::kScenes);
+  if (option == "frame_colour") return " " + names_of(render::kParticleColours);
+  return "";
+}
+
+}  // namespace
+
 void add_case_options(CLI::App& app, Case& c) {
-  for_each_case_field(c, [&](const char* name, auto& field, const char* help) {
-    app.add_option(std::string("--") + name, field, help)->capture_default_str()->group("Case");
+  for_each_case_field(c, [&](const char* name, auto& field, const auto& help) {
+    app.add_option(std::string("--") + name, field, std::string(help) + render_names(name))
+        ->capture_default_str()
+        ->group("Case");
   });
 }
 

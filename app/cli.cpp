@@ -17,6 +17,9 @@
 #include "app/pack_command.hpp"
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
+#include "app/run_snapshot.hpp"
+#include "solver/run/packing.hpp"
+#include "solver/util/name_table.hpp"
 
 namespace bubblebed {
 namespace {
@@ -130,7 +133,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   }
   try {
     c.validate();
+    output_options(c);  // render's names: output_fields, frame_scenes, frame_colour
   } catch (const CaseError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const UnknownNameError& e) {
     err << "error: " << e.what() << "\n";
     return 2;
   }
@@ -140,7 +147,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   }
   if (c.threads > 0) omp_set_num_threads(c.threads);
   try {
-    if (pack->parsed()) return pack_command(c, out, err);
+    if (pack->parsed()) return pack_command(c, module_parameters(c), out, err);
     if (render_cmd->parsed()) return render_command(c, render_dir, out, err);
     if (run->parsed()) {
       if (run_restart && run_overwrite) {
@@ -154,6 +161,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     }
     if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, bench_repeats, out, err);
   } catch (const CaseError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const PackingError& e) {
     err << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -14,8 +14,7 @@
 
 namespace bubblebed {
 
-void log_derived(const Case& c, std::ostream& out) {
-  const Derived d = derive(c);
+void log_derived(const Case& c, const Derived& d, std::ostream& out) {
   const double tc = std::min(d.contact_time_pair, d.contact_time_wall);
   char line[256];
   std::snprintf(line, sizeof line,
@@ -29,15 +28,16 @@ void log_derived(const Case& c, std::ostream& out) {
   out << line;
 }
 
-int pack_command(const Case& c, std::ostream& out, std::ostream& err) {
-  log_derived(c, out);
-  Particles p = insert_random(c);
-  Dem dem(c, p.size());
+int pack_command(const Case& c, const ModuleParameters& m, std::ostream& out,
+                 std::ostream& err) {
+  log_derived(c, m.derived, out);
+  Particles p = insert_random(m.packing);
+  Dem dem(m.dem, p.size());
   Progress progress(err);
   double last_t = 0.0, last_ke = 0.0;
   out << "pack: inserted " << p.size() << " particles (seed " << c.pack_seed
       << "); settling until KE/particle < " << c.pack_ke_threshold << " J\n";
-  const SettleResult res = settle(c, dem, p, [&](const SettleProgress& s) {
+  const SettleResult res = settle(m.packing, dem, p, [&](const SettleProgress& s) {
     if (!progress.due()) return;
     // ETA from the recent exponential decay rate of the kinetic energy.
     const double rate = (last_ke > 0.0 && s.kinetic_per_particle < last_ke)
@@ -81,10 +81,11 @@ int pack_command(const Case& c, std::ostream& out, std::ostream& err) {
   return 0;
 }
 
-void load_or_pack(const Case& c, Particles& p, Dem& dem, std::ostream& out, std::ostream& err) {
+void load_or_pack(const Case& c, const ModuleParameters& m, Particles& p, Dem& dem,
+                  std::ostream& out, std::ostream& err) {
   if (!std::filesystem::exists(c.pack_file)) {
     out << "no pack file " << c.pack_file << ": packing first\n";
-    if (pack_command(c, out, err) != 0) throw std::runtime_error("packing failed");
+    if (pack_command(c, m, out, err) != 0) throw std::runtime_error("packing failed");
   }
   read_checkpoint(c.pack_file, c, p, dem);
 }

@@ -6,16 +6,19 @@
 #include "solver/config/case.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/run/module_parameters.hpp"
 
 namespace bubblebed {
 
-// Packs the bed and writes c.pack_file. Returns the process exit code.
-int pack_command(const Case& c, std::ostream& out, std::ostream& err);
+// Packs the bed and writes c.pack_file (m = module_parameters(c)).
+// Returns the process exit code.
+int pack_command(const Case& c, const ModuleParameters& m, std::ostream& out, std::ostream& err);
 
 // Loads c.pack_file into p and dem, packing first if the file is absent.
-void load_or_pack(const Case& c, Particles& p, Dem& dem, std::ostream& out, std::ostream& err);
+void load_or_pack(const Case& c, const ModuleParameters& m, Particles& p, Dem& dem,
+                  std::ostream& out, std::ostream& err);
 
 // The derived numbers a user should see at start-up (t_c, dt/t_c, ...).
-void log_derived(const Case& c, std::ostream& out);
+void log_derived(const Case& c, const Derived& d, std::ostream& out);
 
 }  // namespace bubblebed

@@ -50,14 +50,14 @@ void log_grid(const Case& c, std::ostream& out) {
 }
 
 // Particles to start from: the run's checkpoint (restart) or the packing.
-Particles initial_particles(const Case& c, bool restart, const std::string& checkpoint,
-                            std::ostream& out, std::ostream& err) {
+Particles initial_particles(const Case& c, const ModuleParameters& m, bool restart,
+                            const std::string& checkpoint, std::ostream& out, std::ostream& err) {
   Particles p;
-  Dem dem(c, static_cast<std::size_t>(c.particle_count));
+  Dem dem(m.dem, static_cast<std::size_t>(c.particle_count));
   if (restart)
     read_checkpoint(checkpoint, c, p, dem);
   else
-    load_or_pack(c, p, dem, out, err);
+    load_or_pack(c, m, p, dem, out, err);
   return p;
 }
 
@@ -130,10 +130,11 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
     for (const char* old : {"particles", "fields", "frames"}) fs::remove_all(dir / old);
   fs::create_directories(dir);
   { std::ofstream(dir / "case.toml") << to_toml(c); }
-  log_derived(c, out);
+  const ModuleParameters m = module_parameters(c);
+  log_derived(c, m.derived, out);
   log_grid(c, out);
 
-  Simulation sim(c, initial_particles(c, restart, checkpoint, out, err));
+  Simulation sim(c, m, initial_particles(c, m, restart, checkpoint, out, err));
   if (restart) {
     sim.load(checkpoint);
     out << "run: continuing from " << checkpoint << " at t = " << sim.time() << " s\n";
@@ -141,16 +142,17 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   DiagnosticsFile diag(diagnostics, restart, sim.time());
   if (!restart) diag.write(measure(sim, {}));
   const OutputPlan plan = output_plan(c);
+  const render::OutputOptions options = output_options(c);
   std::unique_ptr<render::RunOutput> output;
   if (plan.series_every > 0 || plan.frame_every > 0)
-    output = std::make_unique<render::RunOutput>(c.run_dir, output_options(c), c.domain_width,
+    output = std::make_unique<render::RunOutput>(c.run_dir, options, c.domain_width,
                                                  c.domain_height, restart, sim.time());
   // the output instants: series and frames, handed to the output thread
   const auto observe = [&] {
     const long k = sim.steps();
     const bool series = plan.series_at(k), frame = plan.frame_at(k);
     if (output && (series || frame))
-      output->submit(take_snapshot(sim, c, series, frame, frame ? k / plan.frame_every : 0));
+      output->submit(take_snapshot(sim, c, options, series, frame, frame ? k / plan.frame_every : 0));
   };
   if (!restart) observe();
 

@@ -1,8 +1,10 @@
 #include "app/run_snapshot.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
-#include "solver/config/case_fields.hpp"
+#include "render/output_fields.hpp"
 
 namespace bubblebed {
 namespace {
@@ -13,82 +15,90 @@ struct FrameNeeds {
   bool particles = false, speed = false, local_porosity = false, porosity = false;
 };
 
-FrameNeeds frame_needs(const Case& c) {
+FrameNeeds frame_needs(const render::OutputOptions& o) {
   FrameNeeds n;
-  for (const std::string& s : split_list(c.frame_scenes)) {
-    if (s != "porosity") n.particles = true;
-    if (s != "particles") n.porosity = true;
+  for (render::Scene s : o.scenes) {
+    if (s != render::Scene::porosity) n.particles = true;
+    if (s != render::Scene::particles) n.porosity = true;
   }
-  n.speed = n.particles && c.frame_colour == "speed";
-  n.local_porosity = n.particles && c.frame_colour == "local_porosity";
+  n.speed = n.particles && o.scene.colour_by == render::ParticleColour::speed;
+  n.local_porosity = n.particles && o.scene.colour_by == render::ParticleColour::local_porosity;
   return n;
 }
 
-void copy_particles(const Simulation& s, const Case& c, bool series, const FrameNeeds& need,
-                    render::ParticleData& d) {
-  if (!series && !need.particles) return;  // a porosity frame only
+// The particle fields asked for, as a view on the solver's arrays (the
+// snapshot copies it).
+render::ParticleData copy_particles(const Simulation& s, const Case& c,
+                                    const render::OutputSelection* series,
+                                    const FrameNeeds& need) {
+  if (!series && !need.particles) return {};  // a porosity frame only
   const Particles& p = s.particles();
-  const auto want = [&](const char* field) { return series && output_field_selected(c, field); };
-  d.time = s.time();
-  d.diameter = c.particle_diameter;
-  d.width = c.domain_width;
-  d.height = c.domain_height;
-  d.x = p.x;
-  d.y = p.y;
-  if (series) d.id = p.id;
+  const auto want = [&](const char* field) { return series && series->has(field); };
+  render::ParticleFrame f;
+  f.time = s.time();
+  f.n = p.size();
+  f.diameter = c.particle_diameter;
+  f.width = c.domain_width;
+  f.height = c.domain_height;
+  f.x = p.x.data();
+  f.y = p.y.data();
+  if (series) f.id = p.id.data();
   if (want("velocity") || need.speed) {
-    d.vx = p.vx;
-    d.vy = p.vy;
+    f.vx = p.vx.data();
+    f.vy = p.vy.data();
   }
-  if (want("angular_velocity")) d.omega = p.omega;
-  if (want("local_porosity") || need.local_porosity) d.local_porosity = p.local_porosity;
+  if (want("angular_velocity")) f.omega = p.omega.data();
+  if (want("local_porosity") || need.local_porosity) f.local_porosity = p.local_porosity.data();
   if (want("drag")) {
-    d.drag_x = p.drag_x;
-    d.drag_y = p.drag_y;
+    f.drag_x = p.drag_x.data();
+    f.drag_y = p.drag_y.data();
   }
-  if (want("contacts")) s.dem().contacts_per_particle(p, d.contacts);
+  std::vector<int> contacts;
+  if (want(render::kContactsField)) {
+    s.dem().contacts_per_particle(p, contacts);
+    f.contacts = contacts.data();
+  }
+  return render::owning(f);
 }
 
-void copy_fields(const Simulation& s, const Case& c, bool series, const FrameNeeds& need,
-                 render::FieldData& d) {
+// The grid fields asked for: views on the solver's cell fields, and the
+// derived ones (1 - eps, face values at the centres) made here.
+render::FieldData copy_fields(const Simulation& s, const render::OutputSelection* series,
+                              const FrameNeeds& need) {
   const Grid& g = s.grid();
-  const auto want = [&](const char* field) { return series && output_field_selected(c, field); };
-  d.time = s.time();
-  d.nx = g.nx;
-  d.ny = g.ny;
-  d.dx = g.dx;
-  d.dy = g.dy;
+  const auto want = [&](const char* field) { return series && series->has(field); };
   const std::size_t n = g.cell_count();
   const CellField& eps = s.coupling().porosity();
-  if (want("porosity") || want("bubble") || need.porosity) d.porosity.assign(eps.data(), eps.data() + n);
+  render::FieldFrame f;
+  f.time = s.time();
+  f.nx = g.nx;
+  f.ny = g.ny;
+  f.dx = g.dx;
+  f.dy = g.dy;
+  if (want("porosity") || want(render::kBubbleField) || need.porosity) f.porosity = eps.data();
+  CellField solids(g), gas_u(g), gas_v(g), beta_u(g), beta_v(g), beta(g);
   if (want("solids_fraction")) {
-    d.solids_fraction.resize(n);
-    for (std::size_t k = 0; k < n; ++k) d.solids_fraction[k] = 1.0 - eps[k];
+    for (std::size_t k = 0; k < n; ++k) solids[k] = 1.0 - eps[k];
+    f.solids_fraction = solids.data();
   }
-  const auto centres = [&](const XFaceField& fx, const YFaceField& fy, std::vector<double>& cu,
-                           std::vector<double>& cv) {
-    cu.resize(n);
-    cv.resize(n);
-    for (int j = 0; j < g.ny; ++j)
-      for (int i = 0; i < g.nx; ++i) {
-        cu[i + g.nx * j] = 0.5 * (fx(i, j) + fx(i + 1, j));
-        cv[i + g.nx * j] = 0.5 * (fy(i, j) + fy(i, j + 1));
-      }
-  };
-  if (want("gas_velocity")) centres(s.gas().u(), s.gas().v(), d.gas_u, d.gas_v);
-  if (want("pressure")) d.pressure.assign(s.gas().p().data(), s.gas().p().data() + n);
+  if (want("gas_velocity")) {
+    face_values_at_centres(s.gas().u(), s.gas().v(), gas_u, gas_v);
+    f.gas_u = gas_u.data();
+    f.gas_v = gas_v.data();
+  }
+  if (want("pressure")) f.pressure = s.gas().p().data();
   if (want("beta")) {
     // the mean of the four faces of a cell
-    std::vector<double> bu, bv;
-    centres(s.coupling().beta_x(), s.coupling().beta_y(), bu, bv);
-    d.beta.resize(n);
-    for (std::size_t k = 0; k < n; ++k) d.beta[k] = 0.5 * (bu[k] + bv[k]);
+    face_values_at_centres(s.coupling().beta_x(), s.coupling().beta_y(), beta_u, beta_v);
+    for (std::size_t k = 0; k < n; ++k) beta[k] = 0.5 * (beta_u[k] + beta_v[k]);
+    f.beta = beta.data();
   }
   if (want("particle_velocity")) {
     const GridPorosity& gp = s.coupling().grid_porosity();
-    d.particle_u.assign(gp.particle_u().data(), gp.particle_u().data() + n);
-    d.particle_v.assign(gp.particle_v().data(), gp.particle_v().data() + n);
+    f.particle_u = gp.particle_u().data();
+    f.particle_v = gp.particle_v().data();
   }
+  return render::owning(f);
 }
 
 }  // namespace
@@ -106,13 +116,14 @@ OutputPlan output_plan(const Case& c) {
 render::OutputOptions output_options(const Case& c) {
   render::OutputOptions o;
   o.series = c.output_interval > 0.0;
+  o.fields = render::OutputSelection::parse("output_fields", c.output_fields);
   o.frames = c.frame_interval > 0.0;
-  if (o.frames)
-    for (const std::string& s : split_list(c.frame_scenes)) o.scenes.push_back(render::scene_from_name(s));
+  const std::vector<render::Scene> scenes =
+      list_from_names(render::kScenes, "frame_scenes", c.frame_scenes);
+  if (o.frames) o.scenes = scenes;
   o.scene.width = c.frame_width;
   o.scene.height = c.frame_height;
-  o.scene.colour_by = c.frame_colour == "speed" ? render::ParticleColour::speed
-                                                : render::ParticleColour::local_porosity;
+  o.scene.colour_by = from_name(render::kParticleColours, "frame_colour", c.frame_colour);
   o.scene.speed_max = c.frame_speed_max;
   o.scene.porosity_min = 0.4;
   o.scene.bubble_threshold = c.bubble_porosity;
@@ -122,19 +133,17 @@ render::OutputOptions output_options(const Case& c) {
   return o;
 }
 
-render::Snapshot take_snapshot(const Simulation& s, const Case& c, bool series, bool frame,
+render::Snapshot take_snapshot(const Simulation& s, const Case& c,
+                               const render::OutputOptions& o, bool series, bool frame,
                                long frame_index) {
   render::Snapshot snap;
   snap.series = series;
   snap.frame = frame;
   snap.frame_index = frame_index;
-  FrameNeeds need = frame ? frame_needs(c) : FrameNeeds{};
-  copy_particles(s, c, series, need, snap.particles);
-  const bool grid = need.porosity || (series && [&] {
-    for (const char* f : kGridOutputFields) if (output_field_selected(c, f)) return true;
-    return false;
-  }());
-  if (grid) copy_fields(s, c, series, need, snap.fields);
+  const FrameNeeds need = frame ? frame_needs(o) : FrameNeeds{};
+  const render::OutputSelection* fields = series ? &o.fields : nullptr;
+  snap.particles = copy_particles(s, c, fields, need);
+  if (need.porosity || (series && o.fields.any_grid_field())) snap.fields = copy_fields(s, fields, need);
   return snap;
 }
 

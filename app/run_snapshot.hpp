@@ -20,8 +20,12 @@ struct OutputPlan {
 long steps_per_interval(double interval, double dt);
 
 OutputPlan output_plan(const Case& c);
+// The render options of the case (frame_scenes, frame_colour and
+// output_fields by render's name tables); throws UnknownNameError naming
+// the option and listing the valid names.
 render::OutputOptions output_options(const Case& c);
-render::Snapshot take_snapshot(const Simulation& s, const Case& c, bool series, bool frame,
+render::Snapshot take_snapshot(const Simulation& s, const Case& c,
+                               const render::OutputOptions& options, bool series, bool frame,
                                long frame_index);
 
 }  // namespace bubblebed

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   Case c;
   if (argc > 1) c.pack_file = argv[1];
   Particles p;
-  Dem dem(c, c.particle_count);
+  Dem dem(module_parameters(c).dem, c.particle_count);
   if (!std::filesystem::exists(c.pack_file)) {
     std::printf("no pack file %s: run `bubblebed pack` first\n", c.pack_file.c_str());
     return 1;
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     for (const char* scheme : {"decoupled", "coupled"}) {
       c.coupling = scheme;
       Simulation sim(c, p);
-      const CouplingParameters cp = coupling_parameters(c);
+      const CouplingParameters cp = module_parameters(c).coupling;
       LocalPorosity lp({c.domain_width, c.domain_height, c.particle_diameter,
                         cp.smoothing_length, cp.lambda, cp.porosity_min},
                        p.size());

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   Particles p;
-  Dem dem(c, c.particle_count);
+  Dem dem(module_parameters(c).dem, c.particle_count);
   read_checkpoint(c.pack_file, c, p, dem);
   Simulation sim(c, p);
   while (sim.time() < 0.02) sim.step();

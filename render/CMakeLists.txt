@@ -12,6 +12,7 @@ add_library(bubblebed_render STATIC
   layout.cpp
   movie.cpp
   offscreen_window.cpp
+  output_fields.cpp
   panel_parts.cpp
   particle_panel.cpp
   plots.cpp

@@ -8,6 +8,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include "solver/util/name_table.hpp"
 #include "render/frames.hpp"
 #include "render/layout.hpp"
 
@@ -20,6 +21,9 @@ class vtkRenderer;
 namespace bubblebed::render {
 
 enum class ParticleColour { speed, local_porosity };
+// The particle colourings by name (frame_colour).
+inline constexpr Named<ParticleColour> kParticleColours[] = {
+    {"speed", ParticleColour::speed}, {"local_porosity", ParticleColour::local_porosity}};
 
 struct ParticleStyle {
   ParticleColour colour_by = ParticleColour::speed;

@@ -28,22 +28,6 @@ void add(FrameTiming& a, const FrameTiming& b) {
 
 }  // namespace
 
-Scene scene_from_name(const std::string& name) {
-  if (name == "particles") return Scene::particles;
-  if (name == "porosity") return Scene::porosity;
-  if (name == "combined") return Scene::combined;
-  throw std::invalid_argument("frame scene \"" + name +
-                              "\" is not a scene: must be particles, porosity or combined");
-}
-
-const char* scene_name(Scene s) {
-  switch (s) {
-    case Scene::particles: return "particles";
-    case Scene::porosity: return "porosity";
-    case Scene::combined: return "combined";
-  }
-  return "?";
-}
 
 RunOutput::RunOutput(const std::string& run_dir, const OutputOptions& options, double bed_width,
                      double bed_height, bool restart, double restart_time)
@@ -112,7 +96,7 @@ void RunOutput::work() {
       if (s.frame) {
         for (std::size_t k = 0; k < renderers.size(); ++k) {
           char name[64];
-          std::snprintf(name, sizeof name, "%s_%06ld.png", scene_name(options_.scenes[k]),
+          std::snprintf(name, sizeof name, "%s_%06ld.png", name_of(kScenes, options_.scenes[k]),
                         s.frame_index);
           const std::string path = (fs::path(dir_) / "frames" / name).string();
           const FrameTiming t = renderers[k]->render_png(&pf, &ff, path);
@@ -145,7 +129,7 @@ OutputStats RunOutput::finish() {
   if (options_.frames && options_.movie) {
     for (Scene sc : options_.scenes) {
       // every frame of the scene in the run directory (a restarted run's too)
-      const std::string prefix = std::string(scene_name(sc)) + "_";
+      const std::string prefix = std::string(name_of(kScenes, sc)) + "_";
       std::vector<std::string> files;
       for (const auto& e : fs::directory_iterator(fs::path(dir_) / "frames")) {
         const std::string f = e.path().filename().string();
@@ -154,7 +138,7 @@ OutputStats RunOutput::finish() {
       std::sort(files.begin(), files.end());
       if (files.size() < 2) continue;
       const MovieReport r =
-          make_movies(files, (fs::path(dir_) / scene_name(sc)).string(), options_.movie_fps);
+          make_movies(files, (fs::path(dir_) / name_of(kScenes, sc)).string(), options_.movie_fps);
       for (const auto& f : r.written) stats_.movies.push_back(f);
       for (const auto& n : r.notes) stats_.notes.push_back(n);
     }

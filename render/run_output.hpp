@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "render/output_fields.hpp"
 #include "render/scenes.hpp"
 #include "render/series_reader.hpp"
 
@@ -23,6 +24,7 @@ namespace bubblebed::render {
 
 struct OutputOptions {
   bool series = false;                 // write particles.pvd and fields.pvd
+  OutputSelection fields;              // which fields the series hold
   bool frames = false;                 // render PNG frames
   std::vector<Scene> scenes;           // which frames
   SceneOptions scene;                  // size, colours, ranges
@@ -78,10 +80,6 @@ class RunOutput {
   OutputStats stats_;
   std::thread worker_;
 };
-
-// "particles", "porosity", "combined"; throws std::invalid_argument.
-Scene scene_from_name(const std::string& name);
-const char* scene_name(Scene s);
 
 }  // namespace bubblebed::render
 

@@ -20,10 +20,14 @@
 #include "render/frames.hpp"
 #include "render/layout.hpp"
 #include "render/particle_panel.hpp"
+#include "solver/util/name_table.hpp"
 
 namespace bubblebed::render {
 
 enum class Scene { particles, porosity, combined };
+// The scenes by name (frame_scenes; frames/<name>_NNNNNN.png).
+inline constexpr Named<Scene> kScenes[] = {
+    {"particles", Scene::particles}, {"porosity", Scene::porosity}, {"combined", Scene::combined}};
 
 struct SceneOptions {
   int width = 1280, height = 720;                   // image size [px]

@@ -17,6 +17,8 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include "render/output_fields.hpp"
+
 namespace bubblebed::render {
 
 namespace {
@@ -43,8 +45,14 @@ double field_value(vtkDataObject* data, const char* name, vtkIdType index = 0) {
   return a->GetComponent(index, 0);
 }
 
-const double* or_null(const std::vector<double>& v) { return v.empty() ? nullptr : v.data(); }
-const int* or_null(const std::vector<int>& v) { return v.empty() ? nullptr : v.data(); }
+// The table's arrays that the file holds (components 0 and 1 of a vector).
+template <class Array, std::size_t N, class Data>
+void read_arrays(const Array (&arrays)[N], vtkFieldData* in, Data& d) {
+  for (const Array& a : arrays) {
+    d.*a.data_x = column(in, a.vtk, 0);
+    if (a.y) d.*a.data_y = column(in, a.vtk, 1);
+  }
+}
 
 }  // namespace
 
@@ -66,44 +74,6 @@ std::vector<SeriesEntry> read_pvd(const std::string& pvd_path) {
     entries.push_back({std::strtod(time, nullptr), file});
   }
   return entries;
-}
-
-ParticleFrame ParticleData::frame() const {
-  ParticleFrame f;
-  f.time = time;
-  f.n = x.size();
-  f.diameter = diameter;
-  f.width = width;
-  f.height = height;
-  f.x = or_null(x);
-  f.y = or_null(y);
-  f.vx = or_null(vx);
-  f.vy = or_null(vy);
-  f.omega = or_null(omega);
-  f.local_porosity = or_null(local_porosity);
-  f.drag_x = or_null(drag_x);
-  f.drag_y = or_null(drag_y);
-  f.id = or_null(id);
-  f.contacts = or_null(contacts);
-  return f;
-}
-
-FieldFrame FieldData::frame() const {
-  FieldFrame f;
-  f.time = time;
-  f.nx = nx;
-  f.ny = ny;
-  f.dx = dx;
-  f.dy = dy;
-  f.porosity = or_null(porosity);
-  f.solids_fraction = or_null(solids_fraction);
-  f.gas_u = or_null(gas_u);
-  f.gas_v = or_null(gas_v);
-  f.pressure = or_null(pressure);
-  f.beta = or_null(beta);
-  f.particle_u = or_null(particle_u);
-  f.particle_v = or_null(particle_v);
-  return f;
 }
 
 ParticleData load_particles(const std::string& vtu_path) {
@@ -129,14 +99,9 @@ ParticleData load_particles(const std::string& vtu_path) {
   vtkPointData* pd = grid->GetPointData();
   const std::vector<double> diameter = column(pd, "diameter");
   d.diameter = diameter.empty() ? 0.0 : diameter[0];
-  d.vx = column(pd, "velocity", 0);
-  d.vy = column(pd, "velocity", 1);
-  d.omega = column(pd, "angular_velocity");
-  d.local_porosity = column(pd, "local_porosity");
-  d.drag_x = column(pd, "drag_force", 0);
-  d.drag_y = column(pd, "drag_force", 1);
+  read_arrays(kParticleArrays, pd, d);
   d.id = int_column(pd, "id");
-  d.contacts = int_column(pd, "contacts");
+  d.contacts = int_column(pd, kContactsField);
   return d;
 }
 
@@ -156,14 +121,7 @@ FieldData load_fields(const std::string& vti_path) {
   d.dx = image->GetSpacing()[0];
   d.dy = image->GetSpacing()[1];
   vtkCellData* cd = image->GetCellData();
-  d.porosity = column(cd, "porosity");
-  d.solids_fraction = column(cd, "solids_fraction");
-  d.gas_u = column(cd, "gas_velocity", 0);
-  d.gas_v = column(cd, "gas_velocity", 1);
-  d.pressure = column(cd, "pressure");
-  d.beta = column(cd, "beta");
-  d.particle_u = column(cd, "particle_velocity", 0);
-  d.particle_v = column(cd, "particle_velocity", 1);
+  read_arrays(kFieldArrays, cd, d);
   return d;
 }
 

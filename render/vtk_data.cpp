@@ -6,6 +6,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkCellType.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -18,6 +19,8 @@
 #include <vtkPoints.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
+
+#include "render/output_fields.hpp"
 
 namespace bubblebed::render {
 
@@ -61,6 +64,18 @@ bool have_vector(const double* u, const double* v, const char* name) {
     throw std::invalid_argument(std::string("vtk_data: only one component of ") + name +
                                 " is given");
   return u != nullptr;
+}
+
+// The table's arrays that the frame holds, as VTK arrays.
+template <class Array, std::size_t N, class Frame>
+void add_arrays(const Array (&arrays)[N], const Frame& f, vtkIdType n, vtkDataSetAttributes* out) {
+  for (const Array& a : arrays) {
+    if (!a.y) {
+      if (f.*a.x) out->AddArray(scalars(a.vtk, f.*a.x, n));
+    } else if (have_vector(f.*a.x, f.*a.y, a.vtk)) {
+      out->AddArray(vectors(a.vtk, f.*a.x, f.*a.y, n));
+    }
+  }
 }
 
 void add_field_data(vtkDataObject* data, const char* name, std::initializer_list<double> v) {
@@ -107,12 +122,8 @@ vtkSmartPointer<vtkUnstructuredGrid> particles_to_vtk(const ParticleFrame& f) {
     d->Fill(static_cast<float>(f.diameter));
     pd->AddArray(d);
   }
-  if (have_vector(f.vx, f.vy, "velocity")) pd->AddArray(vectors("velocity", f.vx, f.vy, n));
-  if (f.omega) pd->AddArray(scalars("angular_velocity", f.omega, n));
-  if (f.local_porosity) pd->AddArray(scalars("local_porosity", f.local_porosity, n));
-  if (have_vector(f.drag_x, f.drag_y, "drag force"))
-    pd->AddArray(vectors("drag_force", f.drag_x, f.drag_y, n));
-  if (f.contacts) pd->AddArray(integers("contacts", f.contacts, n));
+  add_arrays(kParticleArrays, f, n, pd);
+  if (f.contacts) pd->AddArray(integers(kContactsField, f.contacts, n));
   return grid;
 }
 
@@ -126,17 +137,10 @@ vtkSmartPointer<vtkImageData> fields_to_vtk(const FieldFrame& f, const FieldExpo
   image->SetOrigin(0.0, 0.0, 0.0);
   add_field_data(image, "TimeValue", {f.time});
   vtkCellData* cd = image->GetCellData();
-  if (f.porosity) cd->AddArray(scalars("porosity", f.porosity, n));
-  if (f.solids_fraction) cd->AddArray(scalars("solids_fraction", f.solids_fraction, n));
-  if (have_vector(f.gas_u, f.gas_v, "gas velocity"))
-    cd->AddArray(vectors("gas_velocity", f.gas_u, f.gas_v, n));
-  if (f.pressure) cd->AddArray(scalars("pressure", f.pressure, n));
-  if (f.beta) cd->AddArray(scalars("beta", f.beta, n));
-  if (have_vector(f.particle_u, f.particle_v, "particle velocity"))
-    cd->AddArray(vectors("particle_velocity", f.particle_u, f.particle_v, n));
+  add_arrays(kFieldArrays, f, n, cd);
   if (f.porosity && options.bubble_mask) {
     vtkNew<vtkUnsignedCharArray> bubble;
-    bubble->SetName("bubble");
+    bubble->SetName(kBubbleField);
     bubble->SetNumberOfValues(n);
     for (vtkIdType k = 0; k < n; ++k)
       bubble->SetValue(k, f.porosity[k] > options.bubble_threshold ? 1 : 0);

@@ -23,6 +23,7 @@ add_library(bubblebed_solver STATIC
   config/derived.cpp
   run/checkpoint.cpp
   run/diagnostics.cpp
+  run/module_parameters.cpp
   run/packing.cpp
   run/simulation.cpp
 )

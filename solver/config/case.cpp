@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include "solver/config/case_fields.hpp"
+#include "solver/coupling/coupling_scheme.hpp"
+#include "solver/gas/convection_scheme.hpp"
 #include "solver/config/derived.hpp"
 
 namespace bubblebed {
@@ -35,6 +37,12 @@ void require_in_open(const char* name, double v, double lo, double hi, const cha
     range << "in (" << lo << ", " << hi << ")";
     out_of_range(name, v, range.str().c_str(), unit);
   }
+}
+
+// A name of the table (solver/util/name_table.hpp).
+template <class T, std::size_t N>
+void require_name(const Named<T> (&table)[N], const char* option, const std::string& value) {
+  if (!find_name(table, value)) throw CaseError(unknown_name_message(table, option, value));
 }
 
 void require_non_negative(const char* name, double v, const char* unit) {
@@ -107,22 +115,6 @@ void check_grid(const Case& c) {
   }
 }
 
-void check_list(const char* option, const std::string& value,
-                std::initializer_list<const char*> allowed, bool allow_empty) {
-  const auto words = split_list(value);
-  std::string names;
-  for (const char* a : allowed) names += std::string(names.empty() ? "" : ", ") + a;
-  if (words.empty() && !allow_empty)
-    throw CaseError(std::string(option) + " is empty: must list some of " + names);
-  for (const auto& w : words) {
-    bool ok = false;
-    for (const char* a : allowed) ok = ok || w == a;
-    if (!ok)
-      throw CaseError(std::string(option) + " = \"" + value + "\": \"" + w +
-                      "\" is not one of " + names);
-  }
-}
-
 void check_output(const Case& c) {
   require_non_negative("output_interval", c.output_interval, "s");
   require_non_negative("frame_interval", c.frame_interval, "s");
@@ -130,15 +122,6 @@ void check_output(const Case& c) {
     out_of_range("output_interval", c.output_interval, "0 or >= cfd_dt", "s");
   if (c.frame_interval > 0.0 && c.frame_interval < c.cfd_dt)
     out_of_range("frame_interval", c.frame_interval, "0 or >= cfd_dt", "s");
-  check_list("output_fields", c.output_fields,
-             {"all", "velocity", "angular_velocity", "local_porosity", "drag", "contacts",
-              "porosity", "solids_fraction", "gas_velocity", "pressure", "beta",
-              "particle_velocity", "bubble"},
-             false);
-  check_list("frame_scenes", c.frame_scenes, {"particles", "porosity", "combined"}, false);
-  if (c.frame_colour != "speed" && c.frame_colour != "local_porosity")
-    throw CaseError("frame_colour = \"" + c.frame_colour +
-                    "\" is not a colouring: must be speed or local_porosity");
   if (c.frame_width < 64 || c.frame_width > 4096)
     out_of_range("frame_width", c.frame_width, "in [64, 4096]", "px");
   if (c.frame_height < 64 || c.frame_height > 4096)
@@ -173,15 +156,11 @@ void Case::validate() const {
   if (grid_ny < 3) out_of_range("grid_ny", grid_ny, ">= 3", "-");
   check_grid(*this);
   require_positive("domain_depth", domain_depth, "d_p");
-  if (gas_convection != "power_law" && gas_convection != "hybrid" && gas_convection != "upwind" &&
-      gas_convection != "van_leer")
-    throw CaseError("gas_convection = \"" + gas_convection +
-                    "\" is not a scheme: must be power_law, hybrid, upwind or van_leer");
+  require_name(kConvectionSchemes, "gas_convection", gas_convection);
   require_positive("gas_mass_tolerance", gas_mass_tolerance, "-");
   if (gas_max_outer_iterations < 1)
     out_of_range("gas_max_outer_iterations", gas_max_outer_iterations, ">= 1", "-");
-  if (coupling != "decoupled" && coupling != "coupled")
-    throw CaseError("coupling = \"" + coupling + "\" is not a scheme: must be decoupled or coupled");
+  require_name(kCouplingSchemes, "coupling", coupling);
   require_positive("kernel_length", kernel_length, "d_p");
   // the kernel's support 3 l at least the contact distance 1.5 d_p (below
   // it the sum is a particle's own disc, not a porosity) and at most the

@@ -1,12 +1,17 @@
 // The one list of Case fields: name (= TOML key = --option), reference to the
-// field, help with unit and allowed range. The CLI binds options from it and
-// to_toml() writes a resolved case file from it, so the two cannot drift.
+// field, help with unit and allowed range (a std::string or a string
+// literal). The CLI binds options from it and to_toml() writes a resolved
+// case file from it, so the two cannot drift. Names chosen from a table
+// list the table's names; render's (output_fields, frame_scenes,
+// frame_colour) are added by the CLI from render's tables.
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "solver/config/case.hpp"
+#include "solver/coupling/coupling_scheme.hpp"
+#include "solver/gas/convection_scheme.hpp"
 
 namespace bubblebed {
 
@@ -35,15 +40,15 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("grid_nx", c.grid_nx, "gas cells across the bed [-], >= 3, dx >= d_p");
   f("grid_ny", c.grid_ny, "gas cells up the bed [-], >= 3, dy >= d_p");
   f("domain_depth", c.domain_depth, "depth of the 2D bed [d_p], > 0");
-  f("gas_convection", c.gas_convection,
-    "gas convection scheme: power_law, hybrid, upwind or van_leer");
+  f("gas_convection", c.gas_convection, "gas convection scheme: " + names_of(kConvectionSchemes));
   f("gas_mass_tolerance", c.gas_mass_tolerance,
     "SIMPLER stops when the mass residual over rho_g U W is below [-], > 0");
   f("gas_max_outer_iterations", c.gas_max_outer_iterations,
     "SIMPLER outer iterations per step before the run stops [-], >= 1");
   f("coupling", c.coupling,
-    "interaction scheme: decoupled (the paper's: local-porosity drag, grid-scale Gidaspow "
-    "source) or coupled (classic: source = sum of particle drags)");
+    "interaction scheme: " + names_of(kCouplingSchemes) +
+        " (decoupled, the paper's: local-porosity drag, grid-scale Gidaspow source; coupled, "
+        "the classic: source = sum of particle drags)");
   f("kernel_length", c.kernel_length, "kernel smoothing length l [d_p]");
   f("kernel_lambda", c.kernel_lambda, "local porosity multiplier lambda [-]");
   f("porosity_min", c.porosity_min, "porosity floor eps_min [-], in (0, 1)");
@@ -60,13 +65,10 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("output_interval", c.output_interval,
     "simulated time between ParaView files (particles.pvd, fields.pvd) [s], 0 = none");
   f("output_fields", c.output_fields,
-    "fields written: all, or a comma-separated list of velocity, angular_velocity, "
-    "local_porosity, drag, contacts (particles), porosity, solids_fraction, gas_velocity, "
-    "pressure, beta, particle_velocity, bubble (grid)");
+    "fields written to the series: all, or a comma-separated list of");
   f("frame_interval", c.frame_interval, "simulated time between PNG frames [s], 0 = none");
-  f("frame_scenes", c.frame_scenes,
-    "frames drawn: comma-separated list of particles, porosity, combined");
-  f("frame_colour", c.frame_colour, "particle colour: speed or local_porosity");
+  f("frame_scenes", c.frame_scenes, "frames drawn: a comma-separated list of");
+  f("frame_colour", c.frame_colour, "particle colour:");
   f("frame_width", c.frame_width, "frame width [px], 64-4096");
   f("frame_height", c.frame_height, "frame height [px], 64-4096");
   f("frame_view_height", c.frame_view_height,
@@ -85,17 +87,6 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("pack_file", c.pack_file, "packed-state checkpoint file [path]");
   f("threads", c.threads, "OpenMP threads [-], 0 = all cores");
 }
-
-// The names output_fields accepts ("all" = every one), particles then grid.
-inline const char* const kParticleOutputFields[] = {"velocity", "angular_velocity",
-                                                    "local_porosity", "drag", "contacts"};
-inline const char* const kGridOutputFields[] = {"porosity",         "solids_fraction", "gas_velocity",
-                                                "pressure",         "beta",            "particle_velocity",
-                                                "bubble"};
-// True if output_fields selects `name`.
-bool output_field_selected(const Case& c, const std::string& name);
-// The comma-separated words of a list option.
-std::vector<std::string> split_list(const std::string& list);
 
 // Every field as `key = value`, doubles to full precision (round-trips).
 std::string to_toml(const Case& c);

@@ -37,13 +37,6 @@ inline double share_average(const DiscShares& s, const Field& field, FaceOf face
 
 }  // namespace
 
-CouplingScheme coupling_scheme_from_name(const std::string& name) {
-  if (name == "decoupled") return CouplingScheme::Decoupled;
-  if (name == "coupled") return CouplingScheme::Coupled;
-  throw std::invalid_argument("coupling = \"" + name +
-                              "\" is not a scheme: must be \"decoupled\" or \"coupled\"");
-}
-
 Coupling::Coupling(const Grid& g, double width, double height, const CouplingParameters& params,
                    std::size_t n)
     : grid_(g),
@@ -95,11 +88,7 @@ void Coupling::decoupled_face_sources(const GasSolver& gas) {
                   &up = grid_porosity_.particle_u(), &vp = grid_porosity_.particle_v();
   const XFaceField& u = gas.u();
   const YFaceField& v = gas.v();
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      gas_uc_(i, j) = 0.5 * (u(i, j) + u(i + 1, j));
-      gas_vc_(i, j) = 0.5 * (v(i, j) + v(i, j + 1));
-    }
+  face_values_at_centres(u, v, gas_uc_, gas_vc_);
   const double d = params_.diameter, mu = params_.gas_viscosity, rho = params_.gas_density;
   // mean of cells a and b weighted by solid area (0 without particles)
   const auto mean_particle = [&](const CellField& f, int a, int b) {

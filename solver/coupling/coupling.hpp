@@ -37,13 +37,11 @@
 #include "solver/gas/gas_solver.hpp"
 #include "solver/coupling/grid_porosity.hpp"
 #include "solver/coupling/local_porosity.hpp"
+#include "solver/coupling/coupling_scheme.hpp"
 #include "solver/dem/particles.hpp"
 
 namespace bubblebed {
 
-enum class CouplingScheme { Decoupled, Coupled };
-// "decoupled" or "coupled"; throws std::invalid_argument listing both.
-CouplingScheme coupling_scheme_from_name(const std::string& name);
 
 struct CouplingParameters {
   CouplingScheme scheme = CouplingScheme::Decoupled;

@@ -7,22 +7,17 @@
 
 namespace bubblebed {
 
-Dem::Dem(const Case& c, std::size_t n)
-    : Dem(derive(c), c.particle_diameter, c.gravity, {c.domain_width, c.domain_height},
-          c.neighbour_skin * c.particle_diameter, n) {}
-
-Dem::Dem(const Derived& d, double diameter, double gravity, DemGeometry box, double skin,
-         std::size_t n)
-    : radius_(0.5 * diameter),
-      diameter_(diameter),
-      mass_(d.mass),
-      inertia_(d.inertia),
-      gravity_(gravity),
-      box_(box),
-      pair_(d.pair),
-      wall_(d.wall),
-      list_(box.width, box.height, diameter, skin),
-      sort_cells_(box.width, box.height, diameter + skin) {
+Dem::Dem(const DemParameters& p, std::size_t n)
+    : radius_(0.5 * p.diameter),
+      diameter_(p.diameter),
+      mass_(p.mass),
+      inertia_(p.inertia),
+      gravity_(p.gravity),
+      box_(p.box),
+      pair_(p.pair),
+      wall_(p.wall),
+      list_(p.box.width, p.box.height, p.diameter, p.skin),
+      sort_cells_(p.box.width, p.box.height, p.diameter + p.skin) {
   pfx_.reserve(kPairsPerParticle * n);
   pfy_.reserve(kPairsPerParticle * n);
   pft_.reserve(kPairsPerParticle * n);
@@ -34,7 +29,6 @@ Dem::Dem(const Derived& d, double diameter, double gravity, DemGeometry box, dou
   iscratch_.reserve(n);
   scratch_.reserve(n);
 }
-
 
 bool Dem::needs_rebuild(const Particles& p) const {
   return need_build_ || list_.x_ref().size() != p.size() ||

@@ -16,9 +16,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "solver/config/case.hpp"
-#include "solver/config/derived.hpp"
 #include "solver/dem/neighbour_list.hpp"
+#include "solver/laws/contact_law.hpp"
 #include "solver/dem/particles.hpp"
 
 namespace bubblebed {
@@ -27,11 +26,22 @@ struct DemGeometry {
   double width, height;   // m, walls at x = 0, x = width, y = 0, y = height
 };
 
+// What the DEM is given (run/module_parameters.hpp maps a Case to it).
+struct DemParameters {
+  double diameter;       // m, d_p (monodisperse)
+  double mass;           // kg
+  double inertia;        // kg m2
+  double gravity;        // m/s2, acting in -y
+  DemGeometry box;
+  double skin;           // m, Verlet skin
+  SpringDashpot pair;    // particle-particle contacts (m_eff = m / 2)
+  SpringDashpot wall;    // particle-wall contacts (m_eff = m)
+};
+
 class Dem {
  public:
-  Dem(const Case& c, std::size_t n);
-  Dem(const Derived& d, double diameter, double gravity, DemGeometry box, double skin,
-      std::size_t n);
+  // n: the particles to reserve room for.
+  Dem(const DemParameters& p, std::size_t n);
 
   // Advance by one step of dt (s). Rebuilds the neighbour list if needed.
   void step(Particles& p, double dt);

@@ -23,9 +23,16 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/util/name_table.hpp"
+
 namespace bubblebed {
 
 enum class ConvectionScheme { Upwind, Hybrid, PowerLaw, VanLeer };
+inline constexpr Named<ConvectionScheme> kConvectionSchemes[] = {
+    {"power_law", ConvectionScheme::PowerLaw},
+    {"hybrid", ConvectionScheme::Hybrid},
+    {"upwind", ConvectionScheme::Upwind},
+    {"van_leer", ConvectionScheme::VanLeer}};
 
 // D A(|F| / D).
 inline double diffusion_weight(ConvectionScheme scheme, double mass_flux, double conductance) {

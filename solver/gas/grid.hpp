@@ -91,4 +91,15 @@ using CellField = StaggeredField<CellCentres>;  // p [Pa], eps [-], at cell cent
 using XFaceField = StaggeredField<XFaces>;      // u [m/s], beta on x-faces, ...
 using YFaceField = StaggeredField<YFaces>;      // v [m/s], beta on y-faces, ...
 
+// Face values at the cell centres, the mean of a cell's two faces in each
+// direction: uc(i, j) = (u(i, j) + u(i+1, j)) / 2, vc(i, j) = (v(i, j) + v(i, j+1)) / 2.
+inline void face_values_at_centres(const XFaceField& u, const YFaceField& v, CellField& uc,
+                                   CellField& vc) {
+  for (int j = 0; j < uc.nj(); ++j)
+    for (int i = 0; i < uc.ni(); ++i) {
+      uc(i, j) = 0.5 * (u(i, j) + u(i + 1, j));
+      vc(i, j) = 0.5 * (v(i, j) + v(i, j + 1));
+    }
+}
+
 }  // namespace bubblebed

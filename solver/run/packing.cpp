@@ -9,12 +9,12 @@
 
 namespace bubblebed {
 
-Particles insert_random(const Case& c) {
-  const double r = 0.5 * c.particle_diameter, d = c.particle_diameter;
-  const double W = c.domain_width;
-  const int n = c.particle_count;
+Particles insert_random(const PackingParameters& c) {
+  const double r = 0.5 * c.diameter, d = c.diameter;
+  const double W = c.width;
+  const int n = c.count;
   const double disc_area = n * M_PI * r * r;
-  const double h_fill = std::min(c.domain_height, disc_area / (c.pack_fill_fraction * (W - d)) + d);
+  const double h_fill = std::min(c.height, disc_area / (c.fill_fraction * (W - d)) + d);
 
   // Occupancy grid of cells of side < d / sqrt(2): at most one centre per
   // cell, and any disc overlapping a candidate lies within 2 cells.
@@ -25,7 +25,7 @@ Particles insert_random(const Case& c) {
 
   Particles p;
   p.resize(n);
-  Random rng(c.pack_seed);
+  Random rng(c.seed);
   const long max_attempts = 2000L * n + 100000L;
   long attempts = 0;
   for (int placed = 0; placed < n;) {
@@ -34,7 +34,7 @@ Particles insert_random(const Case& c) {
       msg << "packing: placed only " << placed << " of particle_count = " << n
           << " particles without overlap in the insertion region " << W << " m x " << h_fill
           << " m; lower particle_count or pack_fill_fraction";
-      throw CaseError(msg.str());
+      throw PackingError(msg.str());
     }
     const double x = rng.uniform(r, W - r), y = rng.uniform(r, h_fill - r);
     const int ci = std::min(gx - 1, static_cast<int>(x / side));
@@ -71,27 +71,26 @@ static void cap_speed(Particles& p, double vmax) {
   }
 }
 
-SettleResult settle(const Case& c, Dem& dem, Particles& p,
+SettleResult settle(const PackingParameters& c, Dem& dem, Particles& p,
                     const std::function<void(const SettleProgress&)>& report) {
-  const Derived dv = derive(c);
-  const double dt = dv.dem_substep;
+  const double dt = c.dt;
   const long check_every = 200;
   const double n = static_cast<double>(p.size());
   SettleResult res{0.0, 0, 0.0, false};
   for (;;) {
     for (long s = 0; s < check_every; ++s) {
       dem.step(p, dt);
-      if (c.pack_max_speed > 0.0) cap_speed(p, c.pack_max_speed);
+      if (c.max_speed > 0.0) cap_speed(p, c.max_speed);
     }
     res.steps += check_every;
     res.time = res.steps * dt;
     res.kinetic_per_particle = dem.kinetic_energy(p) / n;
     if (report) report({res.time, res.kinetic_per_particle, res.steps});
-    if (res.time >= c.pack_min_time && res.kinetic_per_particle < c.pack_ke_threshold) {
+    if (res.time >= c.min_time && res.kinetic_per_particle < c.ke_threshold) {
       res.settled = true;
       return res;
     }
-    if (res.time >= c.pack_max_time) return res;
+    if (res.time >= c.max_time) return res;
   }
 }
 

@@ -5,18 +5,37 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 
-#include "solver/config/case.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/dem/particles.hpp"
 
 namespace bubblebed {
 
-// Random sequential insertion of c.particle_count discs in
-// [r, W - r] x [r, h_fill - r], h_fill chosen so that the region is filled
-// to c.pack_fill_fraction; reproducible from c.pack_seed. Throws CaseError
-// if the discs cannot be placed.
-Particles insert_random(const Case& c);
+// What the packing is given (run/module_parameters.hpp maps a Case to it).
+struct PackingParameters {
+  int count;                // particles
+  double diameter;          // m
+  double width, height;     // m, the bed
+  std::uint64_t seed;       // random insertion
+  double fill_fraction;     // -, area fraction of the insertion region
+  double ke_threshold;      // J, settled below this kinetic energy per particle
+  double max_speed;         // m/s, speed cap while settling, 0 = none
+  double min_time;          // s, settle at least this long
+  double max_time;          // s, give up after this
+  double dt;                // s, the DEM step
+};
+
+// A packing that cannot be placed (names the option to change).
+struct PackingError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Random sequential insertion of `count` discs in [r, W - r] x
+// [r, h_fill - r], h_fill chosen so that the region is filled to
+// fill_fraction; reproducible from the seed. Throws PackingError if the
+// discs cannot be placed.
+Particles insert_random(const PackingParameters& c);
 
 struct SettleProgress {
   double time;                 // s, simulated
@@ -32,11 +51,11 @@ struct SettleResult {
 };
 
 // Settle p under gravity with dem until the kinetic energy per particle is
-// below c.pack_ke_threshold (after at least c.pack_min_time). With
-// c.pack_max_speed > 0 no particle moves faster than that (a quasi-static
-// deposition: the bed is poured gently, not dropped). report() is
-// called now and then (about every 200 steps).
-SettleResult settle(const Case& c, Dem& dem, Particles& p,
+// below ke_threshold (after at least min_time). With max_speed > 0 no
+// particle moves faster than that (a quasi-static deposition: the bed is
+// poured gently, not dropped). report() is called now and then (about
+// every 200 steps).
+SettleResult settle(const PackingParameters& c, Dem& dem, Particles& p,
                     const std::function<void(const SettleProgress&)>& report);
 
 }  // namespace bubblebed

@@ -18,53 +18,22 @@ double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-ConvectionScheme convection_from_name(const std::string& name) {
-  if (name == "hybrid") return ConvectionScheme::Hybrid;
-  if (name == "upwind") return ConvectionScheme::Upwind;
-  if (name == "van_leer") return ConvectionScheme::VanLeer;
-  return ConvectionScheme::PowerLaw;  // validated in Case
-}
-
 // Largest overlap a guard allows, in d_p.
 constexpr double kMaxOverlapFraction = 0.1;
 
 }  // namespace
 
-GasParameters gas_parameters(const Case& c) {
-  GasParameters g;
-  g.density = c.gas_density;
-  g.viscosity = c.gas_viscosity;
-  g.gravity = c.gravity;
-  g.boundaries.bottom = {BoundaryType::VelocityInlet, c.inlet_velocity};
-  g.convection = convection_from_name(c.gas_convection);
-  g.mass_tolerance = c.gas_mass_tolerance;
-  g.max_outer_iterations = c.gas_max_outer_iterations;
-  return g;
-}
-
-CouplingParameters coupling_parameters(const Case& c) {
-  CouplingParameters p;
-  p.scheme = coupling_scheme_from_name(c.coupling);
-  p.diameter = c.particle_diameter;
-  p.gas_density = c.gas_density;
-  p.gas_viscosity = c.gas_viscosity;
-  p.depth = c.domain_depth * c.particle_diameter;
-  p.porosity_min = c.porosity_min;
-  p.smoothing_length = c.kernel_length * c.particle_diameter;
-  p.lambda = c.kernel_lambda;
-  p.local_porosity_interval = c.local_porosity_interval;
-  return p;
-}
-
 Simulation::Simulation(const Case& c, Particles packed)
+    : Simulation(c, module_parameters(c), std::move(packed)) {}
+
+Simulation::Simulation(const Case& c, const ModuleParameters& m, Particles packed)
     : case_(c),
-      derived_(derive(c)),
-      grid_(c.grid_nx, c.grid_ny, c.domain_width, c.domain_height),
+      derived_(m.derived),
+      grid_(m.grid()),
       particles_(std::move(packed)),
-      dem_(c, particles_.size()),
-      gas_(grid_, gas_parameters(c)),
-      coupling_(grid_, c.domain_width, c.domain_height, coupling_parameters(c),
-                particles_.size()) {
+      dem_(m.dem, particles_.size()),
+      gas_(grid_, m.gas),
+      coupling_(grid_, m.width, m.height, m.coupling, particles_.size()) {
   for (auto* v : particles_.coupling_arrays()) v->assign(particles_.size(), 0.0);
   gas_.set_hydrostatic_pressure();
   // the state at t = 0: the bed's porosity and the forces of the first step

@@ -25,6 +25,7 @@
 #include "solver/gas/gas_solver.hpp"
 #include "solver/gas/grid.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/run/module_parameters.hpp"
 
 namespace bubblebed {
 
@@ -38,12 +39,10 @@ struct StepTimes {
   double dem = 0.0, local_porosity = 0.0, grid_porosity = 0.0, gas = 0.0;
 };
 
-GasParameters gas_parameters(const Case& c);
-CouplingParameters coupling_parameters(const Case& c);
-
 class Simulation {
  public:
-  // `packed`: the particles at rest (a packing).
+  // `packed`: the particles at rest (a packing); m = module_parameters(c).
+  Simulation(const Case& c, const ModuleParameters& m, Particles packed);
   Simulation(const Case& c, Particles packed);
 
   // One CFD step. Throws StabilityError when a guard trips (the state is

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <vector>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/measures/bed_height.hpp"
 #include "solver/measures/probes.hpp"
 #include "solver/run/simulation.hpp"
@@ -65,9 +66,9 @@ TEST(Coupling, HeldPackedBedHasTheErgunPressureDrop) {
   for (double U : {0.2, 0.4}) {
     c.inlet_velocity = U;
     const Grid g(c.grid_nx, c.grid_ny, c.domain_width, c.domain_height);
-    GasSolver gas(g, gas_parameters(c));
+    GasSolver gas(g, module_parameters(c).gas);
     gas.set_hydrostatic_pressure();
-    Coupling coupling(g, c.domain_width, c.domain_height, coupling_parameters(c), packed.size());
+    Coupling coupling(g, c.domain_width, c.domain_height, module_parameters(c).coupling, packed.size());
     Particles p = packed;
     coupling.update_gas_sources(p, gas);
     const CellField eps = coupling.porosity();
@@ -163,9 +164,9 @@ TEST(Coupling, DiscsInEveryCellStayInTheFieldsOfEveryConsumer) {
   for (const char* scheme : {"decoupled", "coupled"}) {
     Case s = c;
     s.coupling = scheme;
-    GasSolver gas(g, gas_parameters(s));
+    GasSolver gas(g, module_parameters(s).gas);
     gas.set_hydrostatic_pressure();
-    Coupling coupling(g, s.domain_width, s.domain_height, coupling_parameters(s), p.size());
+    Coupling coupling(g, s.domain_width, s.domain_height, module_parameters(s).coupling, p.size());
     coupling.update_gas_sources(p, gas);
     const GasStepReport rep =
         gas.step({coupling.porosity(), coupling.porosity(), coupling.beta_x(), coupling.beta_y(),

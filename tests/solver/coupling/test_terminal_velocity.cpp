@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/coupling/coupling.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/config/derived.hpp"
@@ -47,14 +48,14 @@ TEST(TerminalVelocity, LoneParticleInStillGasReachesTheRootOfTheForceBalance) {
   const double expected = 0.5 * (lo + hi);
 
   const Grid g(c.grid_nx, c.grid_ny, c.domain_width, c.domain_height);
-  GasSolver gas(g, gas_parameters(c));
+  GasSolver gas(g, module_parameters(c).gas);
   gas.set_hydrostatic_pressure();  // still gas, never stepped
-  Coupling coupling(g, c.domain_width, c.domain_height, coupling_parameters(c), 1);
+  Coupling coupling(g, c.domain_width, c.domain_height, module_parameters(c).coupling, 1);
   Particles p;
   p.resize(1);
   p.x[0] = 0.5 * c.domain_width;
   p.y[0] = c.domain_height - 0.1;
-  Dem dem(c, 1);
+  Dem dem(module_parameters(c).dem, 1);
   long step = 0;
   coupling.update_particle_forces(p, gas, step);
   const double t_end = 3.0;

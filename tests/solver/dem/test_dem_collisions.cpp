@@ -18,6 +18,7 @@
 #include <set>
 #include <utility>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/config/case.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/config/derived.hpp"
@@ -68,7 +69,7 @@ Impact head_on(double e, double dt, double phase) {
   c.restitution = e;
   c.domain_width = c.domain_height = 0.05;
   const double d = c.particle_diameter, v = 0.5, gap = 2.0 * v * dt * (20.0 + phase);
-  Dem dem(c, 2);
+  Dem dem(module_parameters(c).dem, 2);
   Particles p;
   p.resize(2);
   p.x = {0.025 - 0.5 * (d + gap), 0.025 + 0.5 * (d + gap)};
@@ -96,7 +97,7 @@ Impact wall_impact(double e, double dt, double phase) {
   c.restitution = e;
   c.domain_width = c.domain_height = 0.05;
   const double r = 0.5 * c.particle_diameter, v = 0.5;
-  Dem dem(c, 1);
+  Dem dem(module_parameters(c).dem, 1);
   Particles p;
   p.resize(1);
   p.x = {0.025};
@@ -191,7 +192,7 @@ TEST(SlipToRoll, RollsAtTwoSeventhsTimeAndFiveSeventhsSpeed) {
   const double dt = default_step(), m = sphere_mass(c), g = c.gravity, f = c.friction;
   const double r = 0.5 * c.particle_diameter, v0 = 0.5;
   const double t_roll = 2.0 * v0 / (7.0 * f * g), v_roll = 5.0 * v0 / 7.0;
-  Dem dem(c, 1);
+  Dem dem(module_parameters(c).dem, 1);
   Particles p;
   p.resize(1);
   p.x = {0.02};
@@ -240,7 +241,7 @@ GasRun elastic_gas(double dt, double duration) {
   c.domain_width = c.domain_height = 0.04;
   const int side = 16, n = side * side;
   const double spacing = c.domain_width / side, d = c.particle_diameter, r = 0.5 * d;
-  Dem dem(c, n);
+  Dem dem(module_parameters(c).dem, n);
   Particles p;
   p.resize(n);
   Random rng(2024);

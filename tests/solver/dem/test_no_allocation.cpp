@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/gas/gas_solver.hpp"
 #include "solver/run/packing.hpp"
@@ -64,8 +65,8 @@ long allocations_in_steps(int threads) {
   c.particle_count = 600;
   c.domain_width = 0.03;
   c.domain_height = 0.1;
-  Particles p = insert_random(c);
-  Dem dem(c, p.size());
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
   const double dt = derive(c).dem_substep;
   for (int s = 0; s < 3000; ++s) dem.step(p, dt);  // falling bed: buffers grow to their peak
   const std::size_t builds = dem.neighbours().builds();

@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/config/case.hpp"
 #include "solver/laws/contact_law.hpp"
 #include "solver/dem/dem.hpp"
@@ -134,7 +135,7 @@ TEST(ContactLaw, EngineForcesPushApart) {
   c.domain_width = c.domain_height = 0.02;
   const double d = c.particle_diameter, r = 0.5 * d, dt = 1e-9;
   {
-    Dem dem(c, 2);
+    Dem dem(module_parameters(c).dem, 2);
     Particles p;
     p.resize(2);
     p.x = {0.01 - 0.5 * d + 5e-6, 0.01 + 0.5 * d - 5e-6};
@@ -151,7 +152,7 @@ TEST(ContactLaw, EngineForcesPushApart) {
     EXPECT_NEAR(p.fy[a], 0.0, 1e-12 * fn);
   }
   {
-    Dem dem(c, 1);
+    Dem dem(module_parameters(c).dem, 1);
     Particles p;
     p.resize(1);
     p.x = {0.01};

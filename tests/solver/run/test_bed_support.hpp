@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/run/packing.hpp"
@@ -30,7 +31,7 @@ inline Case full_bed_case() {
 
 inline Particles packed(const Case& c) {
   Particles p;
-  Dem dem(c, c.particle_count);
+  Dem dem(module_parameters(c).dem, c.particle_count);
   if (std::filesystem::exists(c.pack_file)) {
     try {
       read_checkpoint(c.pack_file, c, p, dem);
@@ -39,8 +40,8 @@ inline Particles packed(const Case& c) {
       // another case: pack again
     }
   }
-  p = insert_random(c);
-  const SettleResult res = settle(c, dem, p, nullptr);
+  p = insert_random(module_parameters(c).packing);
+  const SettleResult res = settle(module_parameters(c).packing, dem, p, nullptr);
   if (!res.settled) throw std::runtime_error("test bed did not settle");
   write_checkpoint(c.pack_file, c, p, dem, {res.time, res.steps});
   return p;

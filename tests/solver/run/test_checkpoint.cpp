@@ -8,6 +8,7 @@
 
 #include <fstream>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/run/packing.hpp"
@@ -27,8 +28,8 @@ Case small_case() {
 // Insert and let the bed fall for `steps` steps with `threads` threads.
 Particles falling_bed(const Case& c, int steps, int threads) {
   omp_set_num_threads(threads);
-  Particles p = insert_random(c);
-  Dem dem(c, p.size());
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
   const double dt = derive(c).dem_substep;
   for (int s = 0; s < steps; ++s) dem.step(p, dt);
   return p;
@@ -58,15 +59,15 @@ TEST(Determinism, OneAndTwoThreadsGiveBitIdenticalResults) {
 TEST(Checkpoint, RestartEqualsUninterruptedRun) {
   Case c = small_case();
   const double dt = derive(c).dem_substep;
-  Particles p = insert_random(c);
-  Dem dem(c, p.size());
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
   // 4200 + 1800 steps: the restart falls between two sorting steps.
   for (int s = 0; s < 4200; ++s) dem.step(p, dt);
   write_checkpoint("restart.bbck", c, p, dem, {4200 * dt, dem.step_count()});
   for (int s = 0; s < 1800; ++s) dem.step(p, dt);
 
   Particles q;
-  Dem fresh(c, c.particle_count);
+  Dem fresh(module_parameters(c).dem, c.particle_count);
   const CheckpointHeader h = read_checkpoint("restart.bbck", c, q, fresh);
   EXPECT_EQ(h.step, 4200);
   EXPECT_DOUBLE_EQ(h.time, 4200 * dt);
@@ -76,13 +77,13 @@ TEST(Checkpoint, RestartEqualsUninterruptedRun) {
 
 TEST(Checkpoint, RefusesOtherCaseTruncatedFileAndWrongMagic) {
   Case c = small_case();
-  Particles p = insert_random(c);
-  Dem dem(c, p.size());
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
   write_checkpoint("refuse.bbck", c, p, dem, {});
   Case other = c;
   other.particle_diameter = 1e-3;
   Particles q;
-  Dem d2(other, p.size());
+  Dem d2(module_parameters(other).dem, p.size());
   try {
     read_checkpoint("refuse.bbck", other, q, d2);
     FAIL() << "expected a case mismatch";

@@ -13,6 +13,7 @@
 
 #include <cmath>
 
+#include "solver/run/module_parameters.hpp"
 #include "solver/measures/bed_height.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/run/packing.hpp"
@@ -21,13 +22,13 @@ using namespace bubblebed;
 
 TEST(Packing, PaperBedSettlesToPublishedHeightWithSmallOverlaps) {
   Case c;  // the paper's case
-  Particles p = insert_random(c);
+  Particles p = insert_random(module_parameters(c).packing);
   ASSERT_EQ(p.size(), 4080u);
-  Dem dem(c, p.size());
+  Dem dem(module_parameters(c).dem, p.size());
   // insertion is without overlap
   dem.step(p, 0.0);
   EXPECT_LE(dem.max_overlap(p), 0.0);
-  const SettleResult res = settle(c, dem, p, nullptr);
+  const SettleResult res = settle(module_parameters(c).packing, dem, p, nullptr);
   ASSERT_TRUE(res.settled) << "KE/particle " << res.kinetic_per_particle;
   const double r = 0.5 * c.particle_diameter;
   const double h = bed_height_top(p, r);
@@ -68,9 +69,9 @@ TEST(Packing, PaperBedSettlesToPublishedHeightWithSmallOverlaps) {
 TEST(Packing, InsertionIsReproducibleFromTheSeed) {
   Case c;
   c.particle_count = 500;
-  const Particles a = insert_random(c), b = insert_random(c);
+  const Particles a = insert_random(module_parameters(c).packing), b = insert_random(module_parameters(c).packing);
   c.pack_seed = 2;
-  const Particles other = insert_random(c);
+  const Particles other = insert_random(module_parameters(c).packing);
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.y, b.y);
   EXPECT_NE(a.x, other.x);

@@ -1,0 +1,64 @@
+#include "solver/run/module_parameters.hpp"
+
+namespace bubblebed {
+namespace {
+
+DemParameters dem_parameters(const Case& c, const Derived& d) {
+  return {c.particle_diameter,
+          d.mass,
+          d.inertia,
+          c.gravity,
+          {c.domain_width, c.domain_height},
+          c.neighbour_skin * c.particle_diameter,
+          d.pair,
+          d.wall};
+}
+
+GasParameters gas_parameters(const Case& c) {
+  GasParameters g;
+  g.density = c.gas_density;
+  g.viscosity = c.gas_viscosity;
+  g.gravity = c.gravity;
+  g.boundaries.bottom = {BoundaryType::VelocityInlet, c.inlet_velocity};
+  g.convection = from_name(kConvectionSchemes, "gas_convection", c.gas_convection);
+  g.mass_tolerance = c.gas_mass_tolerance;
+  g.max_outer_iterations = c.gas_max_outer_iterations;
+  return g;
+}
+
+CouplingParameters coupling_parameters(const Case& c) {
+  CouplingParameters p;
+  p.scheme = from_name(kCouplingSchemes, "coupling", c.coupling);
+  p.diameter = c.particle_diameter;
+  p.gas_density = c.gas_density;
+  p.gas_viscosity = c.gas_viscosity;
+  p.depth = c.domain_depth * c.particle_diameter;
+  p.porosity_min = c.porosity_min;
+  p.smoothing_length = c.kernel_length * c.particle_diameter;
+  p.lambda = c.kernel_lambda;
+  p.local_porosity_interval = c.local_porosity_interval;
+  return p;
+}
+
+PackingParameters packing_parameters(const Case& c, const Derived& d) {
+  return {c.particle_count,     c.particle_diameter, c.domain_width,      c.domain_height,
+          c.pack_seed,          c.pack_fill_fraction, c.pack_ke_threshold, c.pack_max_speed,
+          c.pack_min_time,      c.pack_max_time,      d.dem_substep};
+}
+
+}  // namespace
+
+ModuleParameters module_parameters(const Case& c) {
+  const Derived d = derive(c);
+  return {d,
+          dem_parameters(c, d),
+          gas_parameters(c),
+          coupling_parameters(c),
+          packing_parameters(c, d),
+          c.grid_nx,
+          c.grid_ny,
+          c.domain_width,
+          c.domain_height};
+}
+
+}  // namespace bubblebed
