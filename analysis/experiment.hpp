@@ -10,6 +10,9 @@
 
 namespace bubblebed {
 
+// The height of the experiment's measuring line above the distributor [m].
+inline constexpr double kExperimentProbeHeight = 0.045;
+
 struct ExperimentSeries {
   Series solids_fraction;     // -
   Series relative_pressure;   // Pa

@@ -26,16 +26,22 @@ SignalComparison make_signal(const std::string& name, const std::string& label,
   return c;
 }
 
-SignalComparison solids_fraction_signal() {
-  SignalComparison c = make_signal("solids_fraction_45mm", "solids fraction at 45 mm", "-",
+// "45mm" and "45 mm" for a probe at 0.045 m.
+std::string probe_tag(double height) { return format_number("%.*g", 1e3 * height, 6) + "mm"; }
+std::string probe_label(double height) { return format_number("%.*g", 1e3 * height, 6) + " mm"; }
+
+SignalComparison solids_fraction_signal(double probe) {
+  SignalComparison c = make_signal("solids_fraction_" + probe_tag(probe),
+                                   "solids fraction at " + probe_label(probe), "-",
                                    kBedWindowStart, kBedWindowEnd);
   c.paper_simulation = {"slightly below 0.125", "0.525 (= 1 - eps_mf)", "", "a bit over 4 in 2 s"};
   c.paper_experiment = {"about 0.15", "just over 0.5", "", "about 5.5 in 2 s"};
   return c;
 }
 
-SignalComparison pressure_signal() {
-  SignalComparison c = make_signal("relative_pressure_45mm", "relative pressure at 45 mm", "Pa",
+SignalComparison pressure_signal(double probe) {
+  SignalComparison c = make_signal("relative_pressure_" + probe_tag(probe),
+                                   "relative pressure at " + probe_label(probe), "Pa",
                                    kPressureWindowStart, kPressureWindowEnd);
   c.paper_simulation = {"", "", "amplitude very close to experiment", "about 6.5 in 3 s"};
   c.paper_experiment = {"", "", "", "about 7 in 3 s"};
@@ -82,14 +88,15 @@ RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment
        << " ms moving average before analysis";
   const Series raw_pressure = clip_to_window(raw.pressure, 3.0, 6.0);
   if (raw_pressure.t_s.size() >= 2)
-    line << "; the raw pressure at 45 mm spans " << window_stats(raw_pressure).range
+    line << "; the raw pressure at " << probe_label(run.probe_height) << " spans "
+         << window_stats(raw_pressure).range
          << " Pa in 3-6 s";
   a.smoothing = line.str();
-  SignalComparison solids = solids_fraction_signal();
+  SignalComparison solids = solids_fraction_signal(run.probe_height);
   solids.run = analyze_signal(run.solids_fraction, solids.start_s, solids.end_s, run.step_s, false);
   solids.experiment = analyze_signal(experiment.solids_fraction, solids.start_s, solids.end_s,
                                      kExperimentStep, false);
-  SignalComparison pressure = pressure_signal();
+  SignalComparison pressure = pressure_signal(run.probe_height);
   pressure.run = analyze_signal(run.pressure, pressure.start_s, pressure.end_s, run.step_s, true);
   pressure.experiment = analyze_signal(experiment.relative_pressure, pressure.start_s,
                                        pressure.end_s, kExperimentStep, false);
@@ -108,6 +115,10 @@ RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment
                                     false);
     (h.has_experiment ? a.signals : a.other_bed_heights).push_back(h);
   }
+  if (run.probe_height != kExperimentProbeHeight)
+    a.notes.push_back("the run's probe is at " + probe_label(run.probe_height) +
+                      ", the experiment's at " + probe_label(kExperimentProbeHeight) +
+                      ": the solids fraction and the pressure compare different heights");
   for (const auto& c : a.signals) add_notes(c, a.notes);
   for (const auto& c : a.other_bed_heights) add_notes(c, a.notes);
   return a;

@@ -1,6 +1,6 @@
 // What the paper compares (MODEL.md section 6), for one run next to the
 // experiment: solids fraction and pressure on the line 45 mm above the
-// distributor and the bed height, each over the paper's window (2-4 s;
+// distributor (the run's probe, named after its height) and the bed height, each over the paper's window (2-4 s;
 // pressure 3-6 s), analysed by signal_analysis.hpp. The relative pressure of
 // a run is its pressure minus the mean over the window; the experiment's
 // file is already relative and is used as it is. The paper's own figures
@@ -19,6 +19,7 @@ namespace bubblebed {
 
 // A run's series, from its diagnostics.csv.
 struct RunSeries {
+  double probe_height = kExperimentProbeHeight;  // m, of the two line averages
   Series solids_fraction;      // -, line average at the probe
   Series pressure;             // Pa, line average at the probe (absolute)
   Series bed_height_p99;       // m, the default measure
@@ -40,7 +41,7 @@ struct PaperFigures {
 };
 
 struct SignalComparison {
-  std::string name;    // CSV key, e.g. "solids_fraction_45mm"
+  std::string name;    // CSV key, e.g. "solids_fraction_45mm" (the probe's height)
   std::string label;   // e.g. "solids fraction at 45 mm"
   std::string unit;    // SI
   double start_s = 0.0, end_s = 0.0;   // the paper's window

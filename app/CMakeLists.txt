@@ -8,12 +8,14 @@ configure_file(default_case.hpp.in ${PROJECT_BINARY_DIR}/generated/app/default_c
 add_library(bubblebed_cli STATIC
   analyze_command.cpp
   bench_command.cpp
+  case_file.cpp
   case_options.cpp
   cli.cpp
   pack_command.cpp
   render_command.cpp
   run_command.cpp
   run_snapshot.cpp
+  study_command.cpp
 )
 # generated headers ("app/default_case.hpp") from the build tree
 target_include_directories(bubblebed_cli PUBLIC ${PROJECT_SOURCE_DIR}

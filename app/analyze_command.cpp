@@ -4,10 +4,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
+#include "app/case_file.hpp"
 #include "render/analysis_plots.hpp"
+#include "solver/config/case_fields.hpp"
+#include "solver/run/diagnostics.hpp"
 #include "analysis/csv_table.hpp"
 #include "analysis/experiment.hpp"
 #include "analysis/report.hpp"
@@ -18,44 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Case keys shown in the header of the analysis, when present.
+// Case keys shown in the header of the analysis.
 const char* const kShownCaseKeys[] = {"coupling", "inlet_velocity", "end_time", "cfd_dt",
                                       "particle_count"};
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
-
-// A flat TOML file as key -> value text (quotes removed). Throws
-// AnalysisError "FILE:LINE: ..." on a line that is not `key = value`.
-std::map<std::string, std::string> read_flat_toml(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw AnalysisError("cannot open " + file.string());
-  std::map<std::string, std::string> keys;
-  std::string line;
-  for (int line_number = 1; std::getline(in, line); ++line_number) {
-    // Drop a comment: '#' outside a quoted string.
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      if (line[i] == '"') quoted = !quoted;
-      if (line[i] == '#' && !quoted) { line.resize(i); break; }
-    }
-    line = trim(line);
-    if (line.empty()) continue;
-    const auto eq = line.find('=');
-    const std::string key = eq == std::string::npos ? "" : trim(line.substr(0, eq));
-    std::string value = eq == std::string::npos ? "" : trim(line.substr(eq + 1));
-    if (key.empty() || value.empty())
-      throw AnalysisError(file.string() + ":" + std::to_string(line_number) +
-                          ": expected key = value, got '" + line + "'");
-    if (value.size() >= 2 && value.front() == '"' && value.back() == '"')
-      value = value.substr(1, value.size() - 2);
-    keys[key] = value;
-  }
-  return keys;
-}
 
 const std::vector<double>& require_column(const CsvTable& table, const std::string& name,
                                           const fs::path& file) {
@@ -74,16 +41,19 @@ double median_step(const std::vector<double>& t) {
 
 // The run's series from diagnostics.csv. Rows from the first non-finite
 // value in a used column on are dropped (with a note): a diverged run.
-RunSeries read_run_series(const fs::path& file, std::vector<std::string>& notes) {
+RunSeries read_run_series(const fs::path& file, double probe_height,
+                          std::vector<std::string>& notes) {
   std::ifstream in(file);
   if (!in) throw AnalysisError("cannot open " + file.string());
   const CsvTable table = read_csv(in, file.string());
-  const std::vector<double>& t = require_column(table, "t_s", file);
+  const auto name_of = [&](const char* key) { return diagnostics_column_name(key, probe_height); };
+  const std::vector<double>& t = require_column(table, name_of("time"), file);
   const std::pair<const char*, bool> used[] = {
-      {"solids_fraction_45mm", true}, {"pressure_45mm_Pa", true}, {"bed_height_p99_m", true},
-      {"bed_height_top_m", false},    {"bed_height_profile_m", false}};
+      {"solids_fraction_probe", true}, {"pressure_probe", true}, {"bed_height_p99", true},
+      {"bed_height_top", false},       {"bed_height_profile", false}};
   std::vector<const std::vector<double>*> columns;
-  for (const auto& [name, required] : used) {
+  for (const auto& [key, required] : used) {
+    const std::string name = name_of(key);
     columns.push_back(required ? &require_column(table, name, file) : table.find(name));
     if (!columns.back()) notes.push_back(file.string() + ": no column " + name + "; not analysed");
   }
@@ -108,6 +78,7 @@ RunSeries read_run_series(const fs::path& file, std::vector<std::string>& notes)
     return s;
   };
   RunSeries run;
+  run.probe_height = probe_height;
   run.solids_fraction = series(columns[0]);
   run.pressure = series(columns[1]);
   run.bed_height_p99 = series(columns[2]);
@@ -117,14 +88,13 @@ RunSeries read_run_series(const fs::path& file, std::vector<std::string>& notes)
   return run;
 }
 
-std::vector<std::string> describe(const std::map<std::string, std::string>& case_keys,
-                                  const RunSeries& run) {
+std::vector<std::string> describe(const Case& c, const RunSeries& run) {
   std::ostringstream keys;
   keys << "case:";
-  for (const char* key : kShownCaseKeys) {
-    const auto it = case_keys.find(key);
-    if (it != case_keys.end()) keys << " " << key << " = " << it->second << ";";
-  }
+  for_each_case_field(c, [&](const char* name, const auto& value, const auto&) {
+    for (const char* key : kShownCaseKeys)
+      if (std::string(key) == name) keys << " " << key << " = " << value << ";";
+  });
   std::ostringstream data;
   const auto& t = run.solids_fraction.t_s;
   data << "diagnostics: " << t.size() << " rows";
@@ -134,15 +104,12 @@ std::vector<std::string> describe(const std::map<std::string, std::string>& case
 }
 
 // A note when the diagnostics stop before the case's end time.
-void check_end_time(const std::map<std::string, std::string>& case_keys, const RunSeries& run,
-                    std::vector<std::string>& notes) {
-  const auto it = case_keys.find("end_time");
-  if (it == case_keys.end() || run.solids_fraction.t_s.empty()) return;
-  const double end_time = std::strtod(it->second.c_str(), nullptr);
+void check_end_time(const Case& c, const RunSeries& run, std::vector<std::string>& notes) {
+  if (run.solids_fraction.t_s.empty()) return;
   const double last = run.solids_fraction.t_s.back();
-  if (!(last < end_time - 1.5 * run.step_s)) return;
+  if (!(last < c.end_time - 1.5 * run.step_s)) return;
   std::ostringstream note;
-  note << "the diagnostics end at t = " << last << " s, before end_time = " << it->second
+  note << "the diagnostics end at t = " << last << " s, before end_time = " << c.end_time
        << " s of case.toml";
   notes.push_back(note.str());
 }
@@ -159,12 +126,12 @@ int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream&
   try {
     const fs::path dir(run_dir);
     std::vector<std::string> notes;
-    const auto case_keys = read_flat_toml(dir / "case.toml");
-    const RunSeries run = read_run_series(dir / "diagnostics.csv", notes);
-    check_end_time(case_keys, run, notes);
+    const Case c = read_case_file((dir / "case.toml").string());
+    const RunSeries run = read_run_series(dir / "diagnostics.csv", c.probe_height, notes);
+    check_end_time(c, run, notes);
     RunAnalysis a = analyze_run(run, embedded_experiment());
     a.title = run_dir;
-    a.description = describe(case_keys, run);
+    a.description = describe(c, run);
     a.notes.insert(a.notes.begin(), notes.begin(), notes.end());
     std::ostringstream markdown, csv, spectra;
     write_markdown(a, markdown);
@@ -179,6 +146,9 @@ int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream&
       out << "analyze: wrote " << png << "\n";
     return 0;
   } catch (const AnalysisError& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const CaseFileError& e) {
     err << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {

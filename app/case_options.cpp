@@ -27,6 +27,15 @@ void add_case_options(CLI::App& app, Case& c) {
   });
 }
 
+std::string describe_parse_error(const CLI::Error& e, const std::string& file) {
+  const std::string prefix = "INI was not able to parse ";
+  const std::string what = e.what();
+  if (what.rfind(prefix, 0) == 0)
+    return "unknown key '" + what.substr(prefix.size()) + "' in case file " + file +
+           " (`bubblebed --help` lists the valid keys)";
+  return "case file " + file + ": " + what;
+}
+
 const char* default_case_toml() { return kDefaultCaseToml; }
 
 }  // namespace bubblebed

@@ -18,6 +18,7 @@
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
 #include "app/run_snapshot.hpp"
+#include "app/study_command.hpp"
 #include "solver/run/packing.hpp"
 #include "solver/util/name_table.hpp"
 
@@ -101,6 +102,19 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   bench_dem->add_option("--repeats", bench_repeats, "timed runs per thread count")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  auto* study = app.add_subcommand("study", "studies that run a case and print figures");
+  study->require_subcommand(1);
+  study->fallthrough();
+  auto* study_fluidization = study->add_subcommand(
+      "fluidization", "the fluidization curve: the pressure drop over the bed with the inlet "
+                      "velocity stepped up, against the bed's buoyant weight");
+  add_case_options(*study_fluidization, c);
+  study_fluidization->fallthrough();
+  std::string fluidization_steps;
+  study_fluidization->add_option(
+      "--steps", fluidization_steps,
+      "U:settle:average,... [m/s, s, s] (default: 0.2, 0.4, 0.5 m/s settled and averaged 0.05 s "
+      "each; 0.6, 0.7, 0.8, 1.0, 1.2 m/s settled 0.2 s, averaged 0.8 s)");
   auto* show_case = app.add_subcommand(
       "case", "print the built-in default case file (TOML), or with --resolved the case "
               "resolved from a case file and options, every parameter included");
@@ -114,13 +128,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   try {
     app.parse(args);
   } catch (const CLI::ConfigError& e) {
-    const std::string prefix = "INI was not able to parse ";
-    std::string what = e.what();
-    if (what.rfind(prefix, 0) == 0)
-      what = "unknown key '" + what.substr(prefix.size()) + "' in case file " +
-             app.get_config_ptr()->as<std::string>() +
-             " (`bubblebed --help` lists the valid keys)";
-    err << "error: " << what << "\n";
+    err << "error: " << describe_parse_error(e, app.get_config_ptr()->as<std::string>()) << "\n";
     return 2;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() != 0) err << "error: ";
@@ -160,6 +168,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                          out, err);
     }
     if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, bench_repeats, out, err);
+    if (study_fluidization->parsed())
+      return study_fluidization_command(c, fluidization_steps, out, err);
   } catch (const CaseError& e) {
     err << "error: " << e.what() << "\n";
     return 2;

@@ -1,37 +1,26 @@
 #include "app/run_command.hpp"
 
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 
-#include "solver/config/case_fields.hpp"
-#include "solver/run/checkpoint.hpp"
-#include "solver/run/diagnostics.hpp"
 #include "app/pack_command.hpp"
 #include "app/progress.hpp"
 #include "app/run_snapshot.hpp"
+#include "solver/config/case_fields.hpp"
+#include "solver/run/checkpoint.hpp"
+#include "solver/run/diagnostics.hpp"
+#include "solver/run/periodic_checkpoint.hpp"
+#include "solver/run/run_driver.hpp"
 #include "solver/run/simulation.hpp"
+#include "solver/run/stop_request.hpp"
 
 namespace bubblebed {
 namespace {
 
 namespace fs = std::filesystem;
-
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void on_signal(int) { g_interrupted = 1; }
-
-void add(StepTimes& a, const StepTimes& b) {
-  a.dem += b.dem;
-  a.local_porosity += b.local_porosity;
-  a.grid_porosity += b.grid_porosity;
-  a.gas += b.gas;
-}
-StepTimes scaled(const StepTimes& a, double f) {
-  return {a.dem * f, a.local_porosity * f, a.grid_porosity * f, a.gas * f};
-}
 
 void log_grid(const Case& c, std::ostream& out) {
   const double dx = c.domain_width / c.grid_nx, dy = c.domain_height / c.grid_ny;
@@ -61,15 +50,57 @@ Particles initial_particles(const Case& c, const ModuleParameters& m, bool resta
   return p;
 }
 
-void print_progress(const Simulation& sim, const Case& c, long first, long end,
-                    const Progress& progress, std::ostream& err) {
-  const double rate = (sim.steps() - first) / progress.elapsed();
-  char line[200];
-  std::snprintf(line, sizeof line,
-                "run: t = %.3f / %.3f s  %.0f steps/s  %.1f s wall per simulated s  ETA %.0f s",
-                sim.time(), c.end_time, rate, 1.0 / (rate * c.cfd_dt), (end - sim.steps()) / rate);
-  err << line << std::endl;
-}
+// The series and frames of the output instants, handed to the output thread.
+class OutputObserver : public RunObserver {
+ public:
+  OutputObserver(const Case& c, const Simulation& sim, bool restart)
+      : case_(c), options_(output_options(c)), plan_(output_plan(c)) {
+    if (plan_.series_every > 0 || plan_.frame_every > 0)
+      output_ = std::make_unique<render::RunOutput>(c.run_dir, options_, c.domain_width,
+                                                    c.domain_height, restart, sim.time());
+  }
+  void after_step(const Simulation& sim) override {
+    const long k = sim.steps();
+    const bool series = plan_.series_at(k), frame = plan_.frame_at(k);
+    if (output_ && (series || frame))
+      output_->submit(
+          take_snapshot(sim, case_, options_, series, frame, frame ? k / plan_.frame_every : 0));
+  }
+  // The totals of the output thread, once it has drained (nullptr: no output).
+  std::unique_ptr<render::OutputStats> finish() {
+    if (!output_) return nullptr;
+    return std::make_unique<render::OutputStats>(output_->finish());
+  }
+
+ private:
+  const Case& case_;
+  render::OutputOptions options_;
+  OutputPlan plan_;
+  std::unique_ptr<render::RunOutput> output_;
+};
+
+// A progress line every 2 s of wall time.
+class ProgressObserver : public RunObserver {
+ public:
+  ProgressObserver(const Case& c, long first, long end, std::ostream& err)
+      : case_(c), first_(first), end_(end), progress_(err), err_(err) {}
+  void after_step(const Simulation& sim) override {
+    if (!progress_.due()) return;
+    const double rate = (sim.steps() - first_) / progress_.elapsed();
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "run: t = %.3f / %.3f s  %.0f steps/s  %.1f s wall per simulated s  ETA %.0f s",
+                  sim.time(), case_.end_time, rate, 1.0 / (rate * case_.cfd_dt),
+                  (end_ - sim.steps()) / rate);
+    err_ << line << std::endl;
+  }
+
+ private:
+  const Case& case_;
+  long first_, end_;
+  Progress progress_;
+  std::ostream& err_;
+};
 
 // What the output thread did, and what the solver waited for it.
 void report_output(const render::OutputStats& s, double wall, std::ostream& out) {
@@ -95,19 +126,34 @@ void report_output(const render::OutputStats& s, double wall, std::ostream& out)
   for (const auto& n : s.notes) out << "output: " << n << "\n";
 }
 
-void write_summary(const Case& c, double wall, const StepTimes& total, long steps,
-                   std::ostream& out) {
-  const double sim = steps * c.cfd_dt;
+void write_summary(const Case& c, const RunResult& r, std::ostream& out) {
+  const double sim = r.steps * c.cfd_dt, wall = r.wall_s;
+  const StepTimes& t = r.time;
   char line[512];
   std::snprintf(line, sizeof line,
                 "run: %.3f s simulated in %.1f s wall: %.1f s wall per simulated second "
                 "(DEM %.1f, local porosity %.1f, grid porosity+drag %.1f, gas %.1f, other %.1f)\n",
-                sim, wall, wall / sim, total.dem / sim, total.local_porosity / sim,
-                total.grid_porosity / sim, total.gas / sim,
-                (wall - total.dem - total.local_porosity - total.grid_porosity - total.gas) / sim);
+                sim, wall, wall / sim, t.dem / sim, t.local_porosity / sim, t.grid_porosity / sim,
+                t.gas / sim, (wall - t.sum()) / sim);
   out << line;
   std::ofstream f(fs::path(c.run_dir) / "summary.txt", std::ios::app);
   f << line;
+}
+
+// The exit code of a run that ended, with what it says.
+int report_end(const RunResult& r, const Simulation& sim, const std::string& checkpoint,
+               std::ostream& err) {
+  if (r.end == RunEnd::interrupted) {
+    err << "run: interrupted at t = " << sim.time() << " s; state saved to " << checkpoint
+        << " (continue with --restart)\n";
+    return 130;
+  }
+  if (r.end == RunEnd::stopped) {
+    err << "error: run stopped: " << r.guard << "; the last checkpoint " << checkpoint
+        << (fs::exists(checkpoint) ? " is kept" : " was not written yet") << "\n";
+    return 3;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -139,68 +185,21 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
     sim.load(checkpoint);
     out << "run: continuing from " << checkpoint << " at t = " << sim.time() << " s\n";
   }
-  DiagnosticsFile diag(diagnostics, restart, sim.time());
-  if (!restart) diag.write(measure(sim, {}));
-  const OutputPlan plan = output_plan(c);
-  const render::OutputOptions options = output_options(c);
-  std::unique_ptr<render::RunOutput> output;
-  if (plan.series_every > 0 || plan.frame_every > 0)
-    output = std::make_unique<render::RunOutput>(c.run_dir, options, c.domain_width,
-                                                 c.domain_height, restart, sim.time());
-  // the output instants: series and frames, handed to the output thread
-  const auto observe = [&] {
-    const long k = sim.steps();
-    const bool series = plan.series_at(k), frame = plan.frame_at(k);
-    if (output && (series || frame))
-      output->submit(take_snapshot(sim, c, options, series, frame, frame ? k / plan.frame_every : 0));
-  };
-  if (!restart) observe();
-
   const long end = std::lround(c.end_time / c.cfd_dt);
-  const long sample = steps_per_interval(c.diagnostics_interval, c.cfd_dt);
-  const long every_checkpoint = steps_per_interval(c.checkpoint_interval, c.cfd_dt);
-  g_interrupted = 0;
-  auto* old_int = std::signal(SIGINT, on_signal);
-  auto* old_term = std::signal(SIGTERM, on_signal);
-  Progress progress(err);
-  StepTimes since_sample, total;
-  const long first = sim.steps();
-  long in_sample = 0;
-  int code = 0;
-  try {
-    while (sim.steps() < end && !g_interrupted) {
-      sim.step();
-      add(since_sample, sim.step_times());
-      ++in_sample;
-      if (sim.steps() % sample == 0) {
-        add(total, since_sample);
-        diag.write(measure(sim, scaled(since_sample, 1e3 / in_sample)));
-        since_sample = {};
-        in_sample = 0;
-      }
-      observe();
-      if (sim.steps() % every_checkpoint == 0 || sim.steps() == end) sim.save(checkpoint);
-      if (progress.due()) print_progress(sim, c, first, end, progress, err);
-    }
-    if (g_interrupted) {
-      sim.save(checkpoint);
-      err << "run: interrupted at t = " << sim.time() << " s; state saved to " << checkpoint
-          << " (continue with --restart)\n";
-      code = 130;
-    }
-  } catch (const StabilityError& e) {
-    err << "error: run stopped: " << e.what() << "; the last checkpoint " << checkpoint
-        << (fs::exists(checkpoint) ? " is kept" : " was not written yet") << "\n";
-    code = 3;
-  }
-  std::signal(SIGINT, old_int);
-  std::signal(SIGTERM, old_term);
-  const double wall = progress.elapsed();
-  if (output) report_output(output->finish(), wall, out);
+  DiagnosticsRecorder diag(diagnostics, sim, steps_per_interval(c.diagnostics_interval, c.cfd_dt),
+                           restart);
+  OutputObserver output(c, sim, restart);
+  if (!restart) output.after_step(sim);  // the state at t = 0
+  PeriodicCheckpoint checkpoints(checkpoint, steps_per_interval(c.checkpoint_interval, c.cfd_dt),
+                                 end);
+  ProgressObserver progress(c, sim.steps(), end, err);
+  const SignalStop stop;
+  const RunResult r = run_until(sim, end, {&diag, &output, &checkpoints, &progress}, &stop);
+  const int code = report_end(r, sim, checkpoint, err);
+  if (const auto stats = output.finish()) report_output(*stats, r.wall_s, out);
   if (code != 0) return code;
-  add(total, since_sample);
-  if (sim.steps() > first)
-    write_summary(c, wall, total, sim.steps() - first, out);
+  if (r.steps > 0)
+    write_summary(c, r, out);
   else
     out << "run: already at t = " << sim.time() << " s >= end_time = " << c.end_time << " s\n";
   out << "run: wrote " << diagnostics << ", " << checkpoint << "\n";

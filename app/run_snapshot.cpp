@@ -103,12 +103,6 @@ render::FieldData copy_fields(const Simulation& s, const render::OutputSelection
 
 }  // namespace
 
-long steps_per_interval(double interval, double dt) {
-  // an interval of more than 1e15 steps (beyond any run, Case::validate())
-  // is 1e15: the conversion stays defined
-  return interval > 0.0 ? std::max(1L, std::lround(std::min(interval / dt, 1e15))) : 0;
-}
-
 OutputPlan output_plan(const Case& c) {
   return {steps_per_interval(c.output_interval, c.cfd_dt), steps_per_interval(c.frame_interval, c.cfd_dt)};
 }

@@ -6,6 +6,7 @@
 
 #include "solver/config/case.hpp"
 #include "render/run_output.hpp"
+#include "solver/run/run_driver.hpp"
 #include "solver/run/simulation.hpp"
 
 namespace bubblebed {
@@ -15,9 +16,6 @@ struct OutputPlan {
   bool series_at(long step) const { return series_every > 0 && step % series_every == 0; }
   bool frame_at(long step) const { return frame_every > 0 && step % frame_every == 0; }
 };
-
-// CFD steps in a simulated-time interval (at least 1); 0 for interval 0.
-long steps_per_interval(double interval, double dt);
 
 OutputPlan output_plan(const Case& c);
 // The render options of the case (frame_scenes, frame_colour and

@@ -17,14 +17,18 @@ add_library(bubblebed_solver STATIC
   coupling/grid_porosity.cpp
   coupling/local_porosity.cpp
   measures/bed_height.cpp
+  measures/bubble_area.cpp
   measures/probes.cpp
   config/case.cpp
   config/case_fields.cpp
   config/derived.cpp
   run/checkpoint.cpp
   run/diagnostics.cpp
+  run/fluidization_curve.cpp
   run/module_parameters.cpp
   run/packing.cpp
+  run/run_driver.cpp
+  run/stop_request.cpp
   run/simulation.cpp
 )
 target_include_directories(bubblebed_solver PUBLIC ${PROJECT_SOURCE_DIR})

@@ -33,4 +33,24 @@ double area_fraction_below(const Particles& p, double radius, double width, doub
   return area / (width * h);
 }
 
+double bed_height_profile(const Grid& g, const CellField& area_porosity, double surface_fraction) {
+  const auto row_solids = [&](int j) {
+    double s = 0.0;
+    for (int i = 0; i < g.nx; ++i) s += 1.0 - area_porosity(i, j);
+    return s / g.nx;
+  };
+  double above = row_solids(g.ny - 1);
+  if (above >= surface_fraction) return g.height;
+  for (int j = g.ny - 2; j >= 0; --j) {
+    const double here = row_solids(j);
+    if (here >= surface_fraction) {
+      // linear between the centres of rows j and j+1
+      const double t = (here - surface_fraction) / (here - above);
+      return g.y_centre(j) + t * g.dy;
+    }
+    above = here;
+  }
+  return 0.0;
+}
+
 }  // namespace bubblebed

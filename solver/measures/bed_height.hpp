@@ -6,9 +6,13 @@
 //   area:       the height whose disc-area fraction below it equals the
 //               mean fraction of the bed, N pi r^2 / (W h) = phi, i.e. the
 //               height of the bed packed at area fraction phi (given phi)
+//   profile:    on the gas grid, the highest y at which the row-averaged
+//               disc-area fraction (1 - eps_2D) crosses
+//               kProfileSurfaceFraction, interpolated between row centres
 #pragma once
 
 #include "solver/dem/particles.hpp"
+#include "solver/gas/grid.hpp"
 
 namespace bubblebed {
 
@@ -16,5 +20,10 @@ double bed_height_top(const Particles& p, double radius);
 double bed_height_percentile(const Particles& p, double radius, double q);
 // Mean disc-area fraction of the bed below h over width W.
 double area_fraction_below(const Particles& p, double radius, double width, double h);
+
+// The surface of the bed in the solids-fraction profile [choice].
+constexpr double kProfileSurfaceFraction = 0.25;  // - (area fraction)
+double bed_height_profile(const Grid& g, const CellField& area_porosity,
+                          double surface_fraction = kProfileSurfaceFraction);
 
 }  // namespace bubblebed

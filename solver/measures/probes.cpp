@@ -30,32 +30,10 @@ LineAverage line_average(const Grid& g, const CellField& porosity, const CellFie
   return {1.0 - eps / g.nx, p / g.nx};
 }
 
-double bed_height_profile(const Grid& g, const CellField& area_porosity, double surface_fraction) {
-  const auto row_solids = [&](int j) {
-    double s = 0.0;
-    for (int i = 0; i < g.nx; ++i) s += 1.0 - area_porosity(i, j);
-    return s / g.nx;
-  };
-  double above = row_solids(g.ny - 1);
-  if (above >= surface_fraction) return g.height;
-  for (int j = g.ny - 2; j >= 0; --j) {
-    const double here = row_solids(j);
-    if (here >= surface_fraction) {
-      // linear between the centres of rows j and j+1
-      const double t = (here - surface_fraction) / (here - above);
-      return g.y_centre(j) + t * g.dy;
-    }
-    above = here;
-  }
-  return 0.0;
-}
-
-double bubble_area(const Grid& g, const CellField& porosity, double threshold,
-                   double below_height) {
-  double cells = 0.0;
-  for (int j = 0; j < g.ny && g.y_centre(j) < below_height; ++j)
-    for (int i = 0; i < g.nx; ++i) cells += porosity(i, j) > threshold;
-  return cells * g.cell_volume();
+double distributor_pressure(const Grid& g, const CellField& porosity, const CellField& pressure) {
+  const double p0 = line_average(g, porosity, pressure, 0.5 * g.dy).pressure;
+  const double p1 = line_average(g, porosity, pressure, 1.5 * g.dy).pressure;
+  return p0 + 0.5 * (p0 - p1);
 }
 
 }  // namespace bubblebed

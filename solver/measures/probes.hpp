@@ -1,10 +1,8 @@
-// What is measured on the gas grid (MODEL.md section 6):
-//  - the solids fraction 1 - eps_g and the pressure averaged over the
-//    horizontal line y = h across the whole width (cell values interpolated
-//    linearly between the row centres at each column, then averaged);
-//  - the bed-surface height from the solids profile: the highest y at which
-//    the row-averaged disc-area fraction (1 - eps_2D) crosses
-//    kProfileSurfaceFraction, interpolated between row centres.
+// The probes on the gas grid (MODEL.md section 6): the solids fraction
+// 1 - eps_g and the pressure averaged over the horizontal line y = h across
+// the whole width (cell values interpolated linearly between the row
+// centres at each column, then averaged), and the pressure at the
+// distributor (y = 0).
 #pragma once
 
 #include "solver/gas/grid.hpp"
@@ -19,12 +17,8 @@ struct LineAverage {
 LineAverage line_average(const Grid& g, const CellField& porosity, const CellField& pressure,
                          double height);
 
-// The surface of the bed in the solids-fraction profile [choice].
-constexpr double kProfileSurfaceFraction = 0.25;  // - (area fraction)
-double bed_height_profile(const Grid& g, const CellField& area_porosity,
-                          double surface_fraction = kProfileSurfaceFraction);
-
-// Cells with eps_g above the threshold, m^2 of bed area (a bubble measure).
-double bubble_area(const Grid& g, const CellField& porosity, double threshold, double below_height);
+// The line average of the pressure at y = 0: the first row's, extrapolated
+// linearly from the first two rows [Pa].
+double distributor_pressure(const Grid& g, const CellField& porosity, const CellField& pressure);
 
 }  // namespace bubblebed

@@ -1,14 +1,15 @@
 #include "solver/run/checkpoint.hpp"
 
 #include <array>
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
-#include <vector>
+
+#include "solver/util/byte_stream.hpp"
 
 namespace bubblebed {
 namespace {
@@ -24,48 +25,140 @@ std::array<double, 8> fingerprint(const Case& c) {
           c.spring_stiffness, c.restitution, c.friction, static_cast<double>(c.particle_count)};
 }
 
-template <class T>
-void put(std::ofstream& out, const T& v) {
-  out.write(reinterpret_cast<const char*>(&v), sizeof(T));
+// The run state after its grid: the same list for writing and reading.
+template <class Stream, class State, class Particles>
+void transfer_run_state(Stream& io, State& s, Particles& p) {
+  io.value(s.steps);
+  io.array(s.eps_previous.data(), s.eps_previous.size());
+  for (auto* a : p.coupling_arrays()) io.vector(*a);
+  auto& g = s.gas;
+  for (auto* f : {&g.u, &g.u_old}) io.array(f->data(), f->size());
+  for (auto* f : {&g.v, &g.v_old}) io.array(f->data(), f->size());
+  for (auto* f : {&g.p, &g.p_old, &g.eps_old}) io.array(f->data(), f->size());
+  io.value(g.dt_old);
+  io.value(g.steps);
+  io.value(g.steps_since_reset);
+  io.value(g.pressure_mean);
+  io.vector(g.pressure.diag);
+  io.vector(g.pressure.off);
+  io.vector(g.pressure.coupling);
+  io.value(g.pressure.stale);
 }
-template <class T>
-void get(std::ifstream& in, T& v, const std::string& path) {
-  if (!in.read(reinterpret_cast<char*>(&v), sizeof(T)))
-    throw std::runtime_error("checkpoint " + path + ": file ends early (truncated?)");
+
+std::string run_state_bytes(const RunState& run, const Particles& p) {
+  ByteWriter w;
+  w.value(static_cast<std::int32_t>(run.grid_nx));
+  w.value(static_cast<std::int32_t>(run.grid_ny));
+  transfer_run_state(w, run, p);
+  return w.str();
+}
+
+void read_run_state(ByteReader& r, const std::string& path, RunState& run, Particles& p) {
+  const int nx = r.get<std::int32_t>(), ny = r.get<std::int32_t>();
+  if (nx != run.grid_nx || ny != run.grid_ny) {
+    std::ostringstream m;
+    m << "checkpoint " << path << " was made on a " << nx << " x " << ny << " grid, the case has "
+      << run.grid_nx << " x " << run.grid_ny << " (grid_nx, grid_ny)";
+    throw std::runtime_error(m.str());
+  }
+  transfer_run_state(r, run, p);
+  for (const auto* a : p.coupling_arrays())
+    if (a->size() != p.size()) throw TruncatedBytes("a particle array of another size");
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open checkpoint " + path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void check_version(ByteReader& r, const std::string& path) {
+  char magic[8];
+  r.raw(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    throw std::runtime_error("checkpoint " + path + ": not a bubblebed checkpoint");
+  const auto version = r.get<std::uint32_t>();
+  r.get<std::uint32_t>();  // reserved
+  if (version != kCheckpointVersion) {
+    std::ostringstream msg;
+    msg << "checkpoint " << path << " is version " << version << " (written by "
+        << (version < kCheckpointVersion ? "an older" : "a newer")
+        << " bubblebed); this build reads version " << kCheckpointVersion
+        << " only: pack again (bubblebed pack) or run again";
+    throw std::runtime_error(msg.str());
+  }
+}
+
+void check_fingerprint(ByteReader& r, const std::string& path, const Case& c) {
+  const auto expected = fingerprint(c);
+  for (int q = 0; q < 8; ++q) {
+    const double v = r.get<double>();
+    if (v != expected[q]) {
+      std::ostringstream msg;
+      msg << "checkpoint " << path << " was made with " << kFingerprintNames[q] << " = " << v
+          << ", the case has " << expected[q] << "; pack again (bubblebed pack)";
+      throw std::runtime_error(msg.str());
+    }
+  }
+}
+
+CheckpointHeader read_particles(ByteReader& r, const std::string& path, const Case& c,
+                                Particles& p, Dem& dem) {
+  check_version(r, path);
+  CheckpointHeader h;
+  h.time = r.get<double>();
+  h.step = r.get<std::int64_t>();
+  const auto n = r.get<std::int64_t>();
+  check_fingerprint(r, path, c);
+  if (n < 0 || static_cast<std::size_t>(n) > r.left() / sizeof(double))
+    throw TruncatedBytes("file ends early (truncated?)");
+  p.resize(static_cast<std::size_t>(n));
+  for (auto* a : p.double_arrays()) r.raw(a->data(), a->size());
+  r.raw(p.id.data(), p.id.size());
+  dem.neighbours().forget_history();
+  dem.neighbours().build(p.x.data(), p.y.data(), p.size());
+  dem.set_step_count(h.step);
+  const auto m = r.get<std::int64_t>();
+  for (std::int64_t q = 0; q < m; ++q) {
+    const auto i = r.get<std::int32_t>(), j = r.get<std::int32_t>();
+    const auto xi = r.get<double>();
+    if (!dem.neighbours().set_history(i, j, xi))
+      throw std::runtime_error("checkpoint " + path + ": contact history of a pair not in contact");
+  }
+  return h;
 }
 
 }  // namespace
 
-void write_checkpoint(const std::string& path, const Case& c, const Particles& p,
-                      const Dem& dem, const CheckpointHeader& h, const std::string& payload) {
+void write_checkpoint(const std::string& path, const Case& c, const Particles& p, const Dem& dem,
+                      const CheckpointHeader& h, const RunState* run) {
+  ByteWriter w;
+  w.raw(kMagic, sizeof kMagic);
+  w.value(static_cast<std::uint32_t>(kCheckpointVersion));
+  w.value(static_cast<std::uint32_t>(0));
+  w.value(h.time);
+  w.value(static_cast<std::int64_t>(h.step));
+  w.value(static_cast<std::int64_t>(p.size()));
+  for (double f : fingerprint(c)) w.value(f);
+  for (const auto* a : p.double_arrays()) w.raw(a->data(), a->size());
+  w.raw(p.id.data(), p.id.size());
+  const NeighbourList& nl = dem.neighbours();
+  std::int64_t m = 0;
+  for (std::size_t k = 0; k < nl.pair_count(); ++k) m += nl.history()[k] != 0.0;
+  w.value(m);
+  for (std::size_t k = 0; k < nl.pair_count(); ++k) {
+    if (nl.history()[k] == 0.0) continue;
+    w.value(static_cast<std::int32_t>(nl.first_of(k)));
+    w.value(static_cast<std::int32_t>(nl.partner(k)));
+    w.value(nl.history()[k]);
+  }
+  w.bytes(run ? run_state_bytes(*run, p) : std::string());
+
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error("cannot write checkpoint " + tmp);
-    out.write(kMagic, sizeof kMagic);
-    put(out, static_cast<std::uint32_t>(kCheckpointVersion));
-    put(out, static_cast<std::uint32_t>(0));
-    put(out, h.time);
-    put(out, static_cast<std::int64_t>(h.step));
-    put(out, static_cast<std::int64_t>(p.size()));
-    for (double f : fingerprint(c)) put(out, f);
-    for (const auto* a : p.double_arrays())
-      out.write(reinterpret_cast<const char*>(a->data()),
-                static_cast<std::streamsize>(a->size() * sizeof(double)));
-    out.write(reinterpret_cast<const char*>(p.id.data()),
-              static_cast<std::streamsize>(p.id.size() * sizeof(int)));
-    const NeighbourList& nl = dem.neighbours();
-    std::int64_t m = 0;
-    for (std::size_t k = 0; k < nl.pair_count(); ++k) m += nl.history()[k] != 0.0;
-    put(out, m);
-    for (std::size_t k = 0; k < nl.pair_count(); ++k) {
-      if (nl.history()[k] == 0.0) continue;
-      put(out, static_cast<std::int32_t>(nl.first_of(k)));
-      put(out, static_cast<std::int32_t>(nl.partner(k)));
-      put(out, nl.history()[k]);
-    }
-    put(out, static_cast<std::int64_t>(payload.size()));
-    out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    out.write(w.str().data(), static_cast<std::streamsize>(w.str().size()));
     out.flush();
     if (!out) throw std::runtime_error("error writing checkpoint " + tmp);
   }
@@ -74,76 +167,29 @@ void write_checkpoint(const std::string& path, const Case& c, const Particles& p
 }
 
 CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particles& p, Dem& dem,
-                                 std::string* payload) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open checkpoint " + path);
-  char magic[8];
-  get(in, magic, path);
-  if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    throw std::runtime_error("checkpoint " + path + ": not a bubblebed checkpoint");
-  std::uint32_t version = 0, reserved = 0;
-  get(in, version, path);
-  get(in, reserved, path);
-  if (version != kCheckpointVersion && version != 1) {
-    std::ostringstream msg;
-    msg << "checkpoint " << path << ": version " << version << ", this build reads version "
-        << kCheckpointVersion;
-    throw std::runtime_error(msg.str());
-  }
-  CheckpointHeader h;
-  std::int64_t step = 0, n = 0;
-  get(in, h.time, path);
-  get(in, step, path);
-  get(in, n, path);
-  h.step = step;
-  const auto expected = fingerprint(c);
-  for (int q = 0; q < 8; ++q) {
-    double v = 0.0;
-    get(in, v, path);
-    if (v != expected[q]) {
-      std::ostringstream msg;
-      msg << "checkpoint " << path << " was made with " << kFingerprintNames[q] << " = " << v
-          << ", the case has " << expected[q] << "; pack again (bubblebed pack)";
-      throw std::runtime_error(msg.str());
+                                 RunState* run) {
+  const std::string bytes = file_bytes(path);
+  ByteReader r(bytes);
+  try {
+    const CheckpointHeader h = read_particles(r, path, c, p, dem);
+    const auto size = r.get<std::int64_t>();
+    if (size < 0 || static_cast<std::size_t>(size) > r.left())
+      throw TruncatedBytes("file ends early (truncated?)");
+    std::string state(static_cast<std::size_t>(size), '\0');
+    r.raw(state.data(), state.size());
+    if (!r.at_end())
+      throw std::runtime_error("checkpoint " + path + ": trailing bytes after the state "
+                               "(written by another version?)");
+    if (run) {
+      if (state.empty()) throw std::runtime_error("checkpoint " + path + " holds a packing, not a run");
+      ByteReader s(state);
+      read_run_state(s, path, *run, p);
+      if (!s.at_end()) throw std::runtime_error("checkpoint " + path + ": trailing run-state bytes");
     }
+    return h;
+  } catch (const TruncatedBytes& e) {
+    throw std::runtime_error("checkpoint " + path + ": " + e.what());
   }
-  p.resize(static_cast<std::size_t>(n));
-  for (auto* a : p.double_arrays())
-    if (!in.read(reinterpret_cast<char*>(a->data()),
-                 static_cast<std::streamsize>(a->size() * sizeof(double))))
-      throw std::runtime_error("checkpoint " + path + ": file ends early (truncated?)");
-  if (!in.read(reinterpret_cast<char*>(p.id.data()),
-               static_cast<std::streamsize>(p.id.size() * sizeof(int))))
-    throw std::runtime_error("checkpoint " + path + ": file ends early (truncated?)");
-  dem.neighbours().forget_history();
-  dem.neighbours().build(p.x.data(), p.y.data(), p.size());
-  dem.set_step_count(h.step);
-  std::int64_t m = 0;
-  get(in, m, path);
-  for (std::int64_t q = 0; q < m; ++q) {
-    std::int32_t i = 0, j = 0;
-    double xi = 0.0;
-    get(in, i, path);
-    get(in, j, path);
-    get(in, xi, path);
-    if (!dem.neighbours().set_history(i, j, xi))
-      throw std::runtime_error("checkpoint " + path + ": contact history of a pair not in contact");
-  }
-  std::string bytes;
-  if (version >= 2) {
-    std::int64_t size = 0;
-    get(in, size, path);
-    if (size < 0 || size > (std::int64_t{1} << 34))
-      throw std::runtime_error("checkpoint " + path + ": bad payload size");
-    bytes.resize(static_cast<std::size_t>(size));
-    if (size > 0 && !in.read(bytes.data(), size))
-      throw std::runtime_error("checkpoint " + path + ": file ends early (truncated?)");
-  }
-  if (payload) *payload = std::move(bytes);
-  if (in.peek() != std::char_traits<char>::eof())
-    throw std::runtime_error("checkpoint " + path + ": trailing bytes after the state "
-                             "(written by another version?)");
-  return h;
 }
 
 }  // namespace bubblebed

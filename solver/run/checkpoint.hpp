@@ -1,20 +1,27 @@
-// Versioned binary checkpoint of the particle state: positions, velocities,
-// angular velocities, the last contact forces (the first half-kick of the
-// next step needs them), the wall and pair tangential histories, the time
-// and step, and the case parameters the state depends on (a checkpoint
-// made with another diameter, say, is refused on loading).
+// The checkpoint file: the whole state of a packing or of a run, so that a
+// restart continues it bit for bit. One layout, written and read here by
+// one idiom (util/byte_stream.hpp), little-endian, version 3:
 //
-// Layout (little-endian, version 1):
 //   char[8] "BBCKPT\0\0", uint32 version, uint32 reserved,
 //   double time, int64 step, int64 n,
 //   double[8] fingerprint (diameter, density, width, height, k_n, e, f, count),
-//   n doubles each: x y vx vy omega fx fy torque fx_ext fy_ext xi_wall[0..3],
+//   n doubles each: x y vx vy omega fx fy torque fx_ext fy_ext xi_wall[0..3]
+//     (positions, velocities, spins, the last contact forces that the first
+//     half-kick of the next step needs, the gas forces, the wall histories),
 //   n int32 ids,
-//   int64 pair count m, then m records {int32 i, int32 j, double xi},
-//   (version 2) int64 payload size, payload bytes: the rest of a run's
-//   state (gas, coupling; simulation.cpp), empty for a packing.
-// Version 1 files (no payload) are read as well.
-// Written to FILE.tmp and renamed, so a reader never sees half a file.
+//   int64 pair count m, then m records {int32 i, int32 j, double xi}
+//     (the tangential histories of the pairs in contact),
+//   int64 size of the run state (0 for a packing), then the run state:
+//     int32 nx, ny (the gas grid), int64 CFD steps, the porosity of the last
+//     step (d eps/dt), the particles' local porosity and drag (the local
+//     porosity is state between kernel sums), the gas: u, v, p and their
+//     previous levels, eps_old, dt_old, its step counts, the pressure level
+//     and the cached pressure factor (arrays carry an int64 length).
+//
+// A checkpoint made with another diameter, density, box, contact law or
+// count is refused, naming the parameter; so is another version, another
+// grid, a truncated file or one with trailing bytes. Written to FILE.tmp
+// and renamed, so a reader never sees half a file.
 #pragma once
 
 #include <string>
@@ -22,25 +29,37 @@
 #include "solver/config/case.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/gas/gas_solver.hpp"
+#include "solver/gas/grid.hpp"
 
 namespace bubblebed {
 
 struct CheckpointHeader {
   double time = 0.0;   // s
-  long long step = 0;  // steps of the stage that wrote it
+  long long step = 0;  // steps of the stage that wrote it (DEM steps)
 };
 
-constexpr unsigned kCheckpointVersion = 2;
+constexpr unsigned kCheckpointVersion = 3;
 
-void write_checkpoint(const std::string& path, const Case& c, const Particles& p,
-                      const Dem& dem, const CheckpointHeader& h,
-                      const std::string& payload = std::string());
+// What a run's checkpoint holds besides the particles (and their local
+// porosity and drag, p.coupling_arrays()).
+struct RunState {
+  int grid_nx = 0, grid_ny = 0;
+  long steps = 0;             // CFD steps
+  CellField eps_previous;     // grid porosity of the last gas step
+  GasSolver::State gas;
+};
+
+// run: the run state to write (nullptr: a packing).
+void write_checkpoint(const std::string& path, const Case& c, const Particles& p, const Dem& dem,
+                      const CheckpointHeader& h, const RunState* run = nullptr);
 
 // Reads into p and restores the pair histories and the step count into dem
-// (whose neighbour list is rebuilt from the loaded positions). Throws std::runtime_error on a bad
-// magic, version, size or a case mismatch, naming the first difference.
-// The payload (if any) goes to *payload.
+// (whose neighbour list is rebuilt from the loaded positions). run: the
+// state of a run to read, its grid and field sizes set by the caller
+// (nullptr: the particles only, a run's state skipped). Throws
+// std::runtime_error naming the file and the first difference.
 CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particles& p, Dem& dem,
-                                 std::string* payload = nullptr);
+                                 RunState* run = nullptr);
 
 }  // namespace bubblebed

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "solver/util/byte_stream.hpp"
 #include "solver/run/checkpoint.hpp"
 
 namespace bubblebed {
@@ -157,69 +156,19 @@ void Simulation::check_guards() const {
   }
 }
 
-namespace {
-
-// The gas state in the payload, the same list for writing (ByteWriter) and
-// reading (ByteReader).
-template <class Stream, class State>
-void transfer_gas_state(Stream& io, State& s) {
-  const auto field = [&](auto& f) { io.array(f.data(), f.size()); };
-  field(s.u);
-  field(s.u_old);
-  field(s.v);
-  field(s.v_old);
-  field(s.p);
-  field(s.p_old);
-  field(s.eps_old);
-  io.value(s.dt_old);
-  io.value(s.steps);
-  io.value(s.steps_since_reset);
-  io.value(s.pressure_mean);
-  io.vector(s.pressure.diag);
-  io.vector(s.pressure.off);
-  io.vector(s.pressure.coupling);
-  io.value(s.pressure.stale);
-}
-
-}  // namespace
-
-// The payload after the particle state: the grid, the step count, the
-// porosity of the last step, the local porosity and drag, the gas state.
+// The checkpoint's layout is run/checkpoint.cpp's; the run state besides
+// the particles goes through RunState.
 void Simulation::save(const std::string& path) const {
-  ByteWriter w;
-  w.put(static_cast<std::int32_t>(grid_.nx));
-  w.put(static_cast<std::int32_t>(grid_.ny));
-  w.put(static_cast<std::int64_t>(steps_));
-  w.put_array(eps_previous_.data(), eps_previous_.size());
-  for (const auto* a : particles_.coupling_arrays()) w.put_vector(*a);
-  GasSolver::State s = gas_.state();
-  transfer_gas_state(w, s);
-  write_checkpoint(path, case_, particles_, dem_, {time(), dem_.step_count()}, w.bytes());
+  const RunState run{grid_.nx, grid_.ny, steps_, eps_previous_, gas_.state()};
+  write_checkpoint(path, case_, particles_, dem_, {time(), dem_.step_count()}, &run);
 }
 
 void Simulation::load(const std::string& path) {
-  std::string payload;
-  read_checkpoint(path, case_, particles_, dem_, &payload);
-  if (payload.empty())
-    throw std::runtime_error("checkpoint " + path + " holds a packing, not a run");
-  ByteReader r(payload);
-  const int nx = r.get<std::int32_t>(), ny = r.get<std::int32_t>();
-  if (nx != grid_.nx || ny != grid_.ny) {
-    std::ostringstream m;
-    m << "checkpoint " << path << " was made on a " << nx << " x " << ny << " grid, the case has "
-      << grid_.nx << " x " << grid_.ny << " (grid_nx, grid_ny)";
-    throw std::runtime_error(m.str());
-  }
-  steps_ = r.get<std::int64_t>();
-  r.get_array(eps_previous_.data(), eps_previous_.size());
-  for (auto* a : particles_.coupling_arrays()) {
-    r.get_vector(*a);
-    if (a->size() != particles_.size()) throw std::runtime_error("checkpoint payload: bad size");
-  }
-  GasSolver::State s = gas_.state();
-  transfer_gas_state(r, s);
-  if (!r.at_end()) throw std::runtime_error("checkpoint " + path + ": trailing payload bytes");
-  gas_.restore(s);  // the gas sources are recomputed by the next step from this state
+  RunState run{grid_.nx, grid_.ny, 0, eps_previous_, gas_.state()};
+  read_checkpoint(path, case_, particles_, dem_, &run);
+  steps_ = run.steps;
+  eps_previous_ = run.eps_previous;
+  gas_.restore(run.gas);  // the gas sources are recomputed by the next step from this state
 }
 
 }  // namespace bubblebed

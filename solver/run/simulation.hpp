@@ -34,9 +34,18 @@ struct StabilityError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Wall time of the last step, s.
+// Wall time of a step by part, s (or a sum of steps).
 struct StepTimes {
   double dem = 0.0, local_porosity = 0.0, grid_porosity = 0.0, gas = 0.0;
+  StepTimes& operator+=(const StepTimes& o) {
+    dem += o.dem;
+    local_porosity += o.local_porosity;
+    grid_porosity += o.grid_porosity;
+    gas += o.gas;
+    return *this;
+  }
+  StepTimes scaled(double f) const { return {dem * f, local_porosity * f, grid_porosity * f, gas * f}; }
+  double sum() const { return dem + local_porosity + grid_porosity + gas; }
 };
 
 class Simulation {

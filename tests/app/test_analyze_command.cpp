@@ -126,6 +126,28 @@ TEST(AnalyzeCommand, SyntheticRunGivesTheKnownFigures) {
             std::string::npos);
 }
 
+// The probe's columns are named after its height (diagnostics_columns()),
+// and analyze reads the height from case.toml to find them; a probe away
+// from the experiment's 45 mm is said.
+TEST(AnalyzeCommand, ProbeColumnsAreFoundByTheProbeHeight) {
+  const RunDir dir("probe");
+  std::string d = diagnostics(6.0);
+  const auto rename = [&](const std::string& from, const std::string& to) {
+    d.replace(d.find(from), from.size(), to);
+  };
+  rename("pressure_45mm_Pa", "pressure_60mm_Pa");
+  rename("solids_fraction_45mm", "solids_fraction_60mm");
+  dir.write("case.toml", std::string(kCaseToml) + "probe_height = 0.06\n");
+  dir.write("diagnostics.csv", d);
+  const Outcome o = analyze(dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("solids fraction at 60 mm"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("the run's probe is at 60 mm, the experiment's at 45 mm"),
+            std::string::npos) << o.out;
+  const std::string csv = read_text(dir.path / "analysis.csv");
+  EXPECT_NEAR(csv_value(csv, "solids_fraction_60mm", "dominant_frequency", "run"), 2.75, 0.0275);
+}
+
 TEST(AnalyzeCommand, ShortRunsReportIncompleteAndMissingWindows) {
   const RunDir dir("short");
   dir.write("case.toml", kCaseToml);
@@ -172,6 +194,15 @@ TEST(AnalyzeCommand, MissingOrMalformedFilesAreErrorsNamingTheFile) {
   dir.write("case.toml", "coupling \"decoupled\"\n");
   o = analyze(dir);
   EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.err.find("case.toml:1: expected key = value"), std::string::npos) << o.err;
+  // (read through the CLI11 path of every case file: the line is a key no option has)
+  EXPECT_NE(o.err.find("unknown key 'coupling \"decoupled\"' in case file"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("case.toml"), std::string::npos) << o.err;
+
+  dir.write("case.toml", "inlet_velocity = fast\n");
+  o = analyze(dir);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("case.toml"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("inlet_velocity"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir.path / "analysis.md"));
 }

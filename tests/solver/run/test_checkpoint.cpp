@@ -97,4 +97,17 @@ TEST(Checkpoint, RefusesOtherCaseTruncatedFileAndWrongMagic) {
   EXPECT_THROW(read_checkpoint("truncated.bbck", c, q, dem), std::runtime_error);
   std::ofstream("garbage.bbck", std::ios::binary) << "not a checkpoint at all";
   EXPECT_THROW(read_checkpoint("garbage.bbck", c, q, dem), std::runtime_error);
+  // an older layout (version 2, before the one-file layout of version 3)
+  std::string old = bytes;
+  old[8] = 2;
+  std::ofstream("version2.bbck", std::ios::binary) << old;
+  try {
+    read_checkpoint("version2.bbck", c, q, dem);
+    FAIL() << "expected the version to be refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is version 2 (written by an older bubblebed); this "
+                                         "build reads version 3"),
+              std::string::npos)
+        << e.what();
+  }
 }

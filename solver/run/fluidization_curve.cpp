@@ -1,0 +1,86 @@
+#include "solver/run/fluidization_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/measures/probes.hpp"
+#include "solver/run/run_driver.hpp"
+
+namespace bubblebed {
+namespace {
+
+// The mean and spread of the pressure drop over the steps it sees.
+struct PressureDropAverage : RunObserver {
+  double sum = 0.0, sum2 = 0.0;
+  long n = 0;
+  void after_step(const Simulation& sim) override {
+    const double dp = bed_pressure_drop(sim);
+    sum += dp;
+    sum2 += dp * dp;
+    ++n;
+  }
+};
+
+long steps_of(const Simulation& sim, double seconds) {
+  return std::lround(seconds / sim.case_parameters().cfd_dt);
+}
+
+}  // namespace
+
+std::vector<FluidizationStep> fluidization_steps() {
+  std::vector<FluidizationStep> steps;
+  for (double U : {0.2, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0, 1.2}) {
+    const bool fixed = U < 0.55;
+    steps.push_back({U, fixed ? 0.05 : 0.2, fixed ? 0.05 : 0.8});
+  }
+  return steps;
+}
+
+std::vector<FluidizationPoint> fluidization_curve(Simulation& sim,
+                                                  const std::vector<FluidizationStep>& steps) {
+  std::vector<FluidizationPoint> curve;
+  for (const FluidizationStep& s : steps) {
+    sim.set_inlet_velocity(s.velocity);
+    PressureDropAverage average;
+    for (const auto& [seconds, observers] :
+         {std::pair{s.settle_s, std::vector<RunObserver*>{}},
+          std::pair{s.average_s, std::vector<RunObserver*>{&average}}}) {
+      const RunResult r = run_until(sim, sim.steps() + steps_of(sim, seconds), observers);
+      if (r.end == RunEnd::stopped) throw StabilityError(r.guard);
+    }
+    if (average.n == 0) {
+      curve.push_back({s.velocity, NAN, NAN});  // a step passed through, not averaged
+      continue;
+    }
+    const double mean = average.sum / average.n;
+    const double var = std::max(0.0, average.sum2 / average.n - mean * mean);
+    curve.push_back({s.velocity, mean, std::sqrt(var)});
+  }
+  return curve;
+}
+
+double bed_pressure_drop(const Simulation& sim) {
+  const Case& c = sim.case_parameters();
+  return distributor_pressure(sim.grid(), sim.coupling().porosity(), sim.gas().p()) -
+         c.gas_density * c.gravity * c.domain_height;
+}
+
+double buoyant_weight_per_area(const Case& c, const Derived& d) {
+  return c.particle_count * d.mass * c.gravity * (1.0 - c.gas_density / c.particle_density) /
+         (c.domain_width * c.domain_depth * c.particle_diameter);
+}
+
+double levelling_velocity(const std::vector<FluidizationPoint>& curve, double weight,
+                          double fraction) {
+  const double level = fraction * weight;
+  std::vector<FluidizationPoint> c;
+  for (const FluidizationPoint& p : curve)
+    if (!std::isnan(p.dp_mean)) c.push_back(p);
+  for (std::size_t k = 1; k < c.size(); ++k)
+    if (c[k].dp_mean >= level && c[k - 1].dp_mean < level)
+      return c[k - 1].velocity + (level - c[k - 1].dp_mean) / (c[k].dp_mean - c[k - 1].dp_mean) *
+                                     (c[k].velocity - c[k - 1].velocity);
+  return NAN;
+}
+
+}  // namespace bubblebed
