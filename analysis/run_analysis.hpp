@@ -1,7 +1,8 @@
 // What the paper compares (MODEL.md section 6), for one run next to the
 // experiment: solids fraction and pressure on the line 45 mm above the
-// distributor (the run's probe, named after its height) and the bed height, each over the paper's window (2-4 s;
-// pressure 3-6 s), analysed by signal_analysis.hpp. The relative pressure of
+// distributor (the run's probe, named after its height) and the bed
+// height, each over the paper's window (2-4 s; pressure 3-6 s), analysed by
+// signal_analysis.hpp. The relative pressure of
 // a run is its pressure minus the mean over the window; the experiment's
 // file is already relative and is used as it is. The paper's own figures
 // (its simulation and its experiment, read off its text:

@@ -9,28 +9,15 @@
 #include "solver/measures/bed_height.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/config/derived.hpp"
+#include "solver/config/startup_report.hpp"
 #include "solver/run/packing.hpp"
 #include "app/progress.hpp"
 
 namespace bubblebed {
 
-void log_derived(const Case& c, const Derived& d, std::ostream& out) {
-  const double tc = std::min(d.contact_time_pair, d.contact_time_wall);
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "particle mass %.4e kg, inertia %.4e kg m2; contact time t_c = %.4e s "
-                "(pair), %.4e s (wall)\n",
-                d.mass, d.inertia, d.contact_time_pair, d.contact_time_wall);
-  out << line;
-  std::snprintf(line, sizeof line,
-                "DEM substep %.4e s = t_c/%.1f (%d substeps per CFD step of %.2e s)\n",
-                d.dem_substep, tc / d.dem_substep, d.dem_substeps, c.cfd_dt);
-  out << line;
-}
-
 int pack_command(const Case& c, const ModuleParameters& m, std::ostream& out,
                  std::ostream& err) {
-  log_derived(c, m.derived, out);
+  report_derived(c, m.derived, out);
   Particles p = insert_random(m.packing);
   Dem dem(m.dem, p.size());
   Progress progress(err);

@@ -18,7 +18,5 @@ int pack_command(const Case& c, const ModuleParameters& m, std::ostream& out, st
 void load_or_pack(const Case& c, const ModuleParameters& m, Particles& p, Dem& dem,
                   std::ostream& out, std::ostream& err);
 
-// The derived numbers a user should see at start-up (t_c, dt/t_c, ...).
-void log_derived(const Case& c, const Derived& d, std::ostream& out);
 
 }  // namespace bubblebed

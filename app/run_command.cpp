@@ -10,6 +10,7 @@
 #include "app/progress.hpp"
 #include "app/run_snapshot.hpp"
 #include "solver/config/case_fields.hpp"
+#include "solver/config/startup_report.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/diagnostics.hpp"
 #include "solver/run/periodic_checkpoint.hpp"
@@ -21,22 +22,6 @@ namespace bubblebed {
 namespace {
 
 namespace fs = std::filesystem;
-
-void log_grid(const Case& c, std::ostream& out) {
-  const double dx = c.domain_width / c.grid_nx, dy = c.domain_height / c.grid_ny;
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "gas grid %d x %d, cells %.3g x %.3g mm = %.2f x %.2f d_p; depth %.3g mm; "
-                "coupling %s; kernel l = %.3g mm, lambda %.3g\n",
-                c.grid_nx, c.grid_ny, 1e3 * dx, 1e3 * dy, dx / c.particle_diameter,
-                dy / c.particle_diameter, 1e3 * c.domain_depth * c.particle_diameter,
-                c.coupling.c_str(), 1e3 * c.kernel_length * c.particle_diameter, c.kernel_lambda);
-  out << line;
-  // MODEL.md section 7: cells of about 3 d_p or larger
-  if (std::min(dx, dy) < 2.5 * c.particle_diameter)
-    out << "warning: gas cells smaller than 2.5 d_p: the grid porosity and beta become noisy "
-           "(MODEL.md section 7 asks for about 3 d_p)\n";
-}
 
 // Particles to start from: the run's checkpoint (restart) or the packing.
 Particles initial_particles(const Case& c, const ModuleParameters& m, bool restart,
@@ -106,7 +91,8 @@ class ProgressObserver : public RunObserver {
 void report_output(const render::OutputStats& s, double wall, std::ostream& out) {
   char line[400];
   if (s.series_written > 0) {
-    std::snprintf(line, sizeof line, "output: %ld series instants (particles.pvd, fields.pvd), %.1f ms each\n",
+    std::snprintf(line, sizeof line,
+                  "output: %ld series instants (particles.pvd, fields.pvd), %.1f ms each\n",
                   s.series_written, s.series_ms / s.series_written);
     out << line;
   }
@@ -119,7 +105,8 @@ void report_output(const render::OutputStats& s, double wall, std::ostream& out)
                   s.frame_ms.readback_ms / n, s.frame_ms.encode_ms / n);
     out << line;
   }
-  std::snprintf(line, sizeof line, "output: the solver waited %.2f s for the output thread (%.1f%% of %.1f s)\n",
+  std::snprintf(line, sizeof line,
+                "output: the solver waited %.2f s for the output thread (%.1f%% of %.1f s)\n",
                 1e-3 * s.solver_wait_ms, 0.1 * s.solver_wait_ms / wall, wall);
   out << line;
   for (const auto& m : s.movies) out << "output: wrote " << m << "\n";
@@ -177,8 +164,8 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   fs::create_directories(dir);
   { std::ofstream(dir / "case.toml") << to_toml(c); }
   const ModuleParameters m = module_parameters(c);
-  log_derived(c, m.derived, out);
-  log_grid(c, out);
+  report_derived(c, m.derived, out);
+  report_grid(c, out);
 
   Simulation sim(c, m, initial_particles(c, m, restart, checkpoint, out, err));
   if (restart) {

@@ -104,7 +104,8 @@ render::FieldData copy_fields(const Simulation& s, const render::OutputSelection
 }  // namespace
 
 OutputPlan output_plan(const Case& c) {
-  return {steps_per_interval(c.output_interval, c.cfd_dt), steps_per_interval(c.frame_interval, c.cfd_dt)};
+  return {steps_per_interval(c.output_interval, c.cfd_dt),
+          steps_per_interval(c.frame_interval, c.cfd_dt)};
 }
 
 render::OutputOptions output_options(const Case& c) {
@@ -137,7 +138,8 @@ render::Snapshot take_snapshot(const Simulation& s, const Case& c,
   const FrameNeeds need = frame ? frame_needs(o) : FrameNeeds{};
   const render::OutputSelection* fields = series ? &o.fields : nullptr;
   snap.particles = copy_particles(s, c, fields, need);
-  if (need.porosity || (series && o.fields.any_grid_field())) snap.fields = copy_fields(s, fields, need);
+  if (need.porosity || (series && o.fields.any_grid_field()))
+    snap.fields = copy_fields(s, fields, need);
   return snap;
 }
 

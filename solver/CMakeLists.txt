@@ -10,8 +10,12 @@ add_library(bubblebed_solver STATIC
   gas/block_tridiagonal.cpp
   gas/gas_solver.cpp
   gas/line_tdma.cpp
+  gas/momentum_assembly.cpp
+  gas/pressure_equation.cpp
   gas/pressure_solver.cpp
+  coupling/coupled_scheme.cpp
   coupling/coupling.cpp
+  coupling/decoupled_scheme.cpp
   coupling/disc_overlap.cpp
   coupling/gas_interpolation.cpp
   coupling/grid_porosity.cpp
@@ -19,12 +23,14 @@ add_library(bubblebed_solver STATIC
   measures/bed_height.cpp
   measures/bubble_area.cpp
   measures/probes.cpp
-  config/case.cpp
+  config/validation.cpp
   config/case_fields.cpp
   config/derived.cpp
+  config/startup_report.cpp
   run/checkpoint.cpp
   run/diagnostics.cpp
   run/fluidization_curve.cpp
+  run/guards.cpp
   run/module_parameters.cpp
   run/packing.cpp
   run/run_driver.cpp

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/util/bin_index.hpp"
 #include "solver/laws/kernel.hpp"
 
 namespace bubblebed {
@@ -33,10 +32,10 @@ double pair_row(double xi, double yi, const double* __restrict xs, const double*
 }  // namespace
 
 LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_reserve)
-    : params_(p) {
+    : params_(p), cells_(p.width, p.height, kCellSize * p.smoothing_length) {
   const double l = p.smoothing_length, support = kQuinticSupport * l;
-  ncx_ = std::max(1, static_cast<int>(p.width / (kColumnWidth * l)));
-  ncy_ = std::max(1, static_cast<int>(p.height / (kRowHeight * l)));
+  ncx_ = cells_.nx();
+  ncy_ = cells_.ny();
   cell_x_ = p.width / ncx_;
   cell_y_ = p.height / ncy_;
   // columns to either side within the support for each row above: the
@@ -50,44 +49,27 @@ LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_res
   }
   inv_l_ = 1.0 / l;
   pair_factor_ = quintic_normalisation(l) * M_PI / 6.0 * p.diameter * p.diameter;
-  start_.assign(static_cast<std::size_t>(ncx_) * ncy_ + 1, 0);
   for (auto* v : {&xs_, &ys_, &solids_sum_, &total_}) v->reserve(n_reserve);
   for (auto& a : acc_) a.reserve(n_reserve);
-  cell_of_.reserve(n_reserve);
-  order_.reserve(n_reserve);
+  cells_.reserve(n_reserve);
 }
 
-// Counting sort of the particles into cells, row by row.
+// The particles in cell order (a counting sort, row by row: dem/cell_list.hpp).
 void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
-  cell_of_.resize(n);
-  order_.resize(n);
+  cells_.build(x, y, n);
+  const int* order = cells_.items();
   xs_.resize(n);
   ys_.resize(n);
-  std::fill(start_.begin(), start_.end(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int cx = clamped_floor(x[i] / cell_x_, 0, ncx_ - 1);
-    const int cy = clamped_floor(y[i] / cell_y_, 0, ncy_ - 1);
-    cell_of_[i] = cx + ncx_ * cy;
-    ++start_[cell_of_[i] + 1];
-  }
-  for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
-  // stable placement: order_[k] is the particle at sorted position k
-  for (std::size_t i = 0; i < n; ++i) {
-    const int k = start_[cell_of_[i]]++;
-    order_[k] = static_cast<int>(i);
-  }
-  for (std::size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
-  start_[0] = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    xs_[k] = x[order_[k]];
-    ys_[k] = y[order_[k]];
+    xs_[k] = x[order[k]];
+    ys_[k] = y[order[k]];
   }
   // strip s ends at the first row with at least (s+1) n / kStrips particles below
   int row = 0;
   for (int s = 0; s < kStrips; ++s) {
     strip_row_[s] = row;
     const long target = (s + 1) * static_cast<long>(n) / kStrips;
-    while (row < ncy_ && start_[ncx_ * row] < target) ++row;
+    while (row < ncy_ && cells_.start(ncx_ * row) < target) ++row;
   }
   strip_row_[kStrips] = ncy_;
 }
@@ -103,17 +85,17 @@ void LocalPorosity::sum_strip(int strip) {
   for (int cy = row0; cy < row1; ++cy) {
     for (int cx = 0; cx < ncx_; ++cx) {
       const int c = cx + ncx_ * cy;
-      for (int i = start_[c]; i < start_[c + 1]; ++i) {
+      for (int i = cells_.start(c); i < cells_.start(c + 1); ++i) {
         // own row: the rest of the own cell and the cells to the right
-        const int j_end = start_[std::min(cx + reach_[0], ncx_ - 1) + ncx_ * cy + 1];
+        const int j_end = cells_.start(std::min(cx + reach_[0], ncx_ - 1) + ncx_ * cy + 1);
         double sum = pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), i + 1, j_end,
                               inv_l_);
         candidates += j_end - i - 1;
         // the rows above, each over the columns the support can reach
         for (int m = 1; m <= rows_above && cy + m < ncy_; ++m) {
           const int r = cy + m;
-          const int j0 = start_[std::max(cx - reach_[m], 0) + ncx_ * r];
-          const int j1 = start_[std::min(cx + reach_[m], ncx_ - 1) + ncx_ * r + 1];
+          const int j0 = cells_.start(std::max(cx - reach_[m], 0) + ncx_ * r);
+          const int j1 = cells_.start(std::min(cx + reach_[m], ncx_ - 1) + ncx_ * r + 1);
           sum += pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), j0, j1, inv_l_);
           candidates += j1 - j0;
         }
@@ -145,7 +127,7 @@ void LocalPorosity::finish(double* eps) {
     for (int k = strip_begin(strip); k < strip_end(strip); ++k) total_[k] += acc_[strip][k];
   for (std::size_t k = 0; k < n; ++k) {
     const double s = pair_factor_ * total_[k];
-    const int i = order_[k];
+    const int i = cells_.items()[k];
     solids_sum_[i] = s;
     eps[i] = std::max(1.0 - params_.lambda * s, params_.porosity_min);
   }

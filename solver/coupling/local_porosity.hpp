@@ -33,6 +33,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "solver/dem/cell_list.hpp"
+
 namespace bubblebed {
 
 struct LocalPorosityParameters {
@@ -68,20 +70,20 @@ class LocalPorosity {
   void sum_strip(int strip);
   // Sorted indices a strip's pairs touch: its own rows and the rows above
   // within the support.
-  int strip_begin(int strip) const { return start_[ncx_ * strip_row_[strip]]; }
+  int strip_begin(int strip) const { return cells_.start(ncx_ * strip_row_[strip]); }
   int strip_end(int strip) const {
     const int rows_above = static_cast<int>(reach_.size()) - 1;
-    return start_[ncx_ * std::min(strip_row_[strip + 1] + rows_above, ncy_)];
+    return cells_.start(ncx_ * std::min(strip_row_[strip + 1] + rows_above, ncy_));
   }
 
   LocalPorosityParameters params_;
-  static constexpr double kColumnWidth = 1.5, kRowHeight = 1.5;  // l
+  static constexpr double kCellSize = 1.5;  // l, the cells at least 1.5 l x 1.5 l
   int ncx_, ncy_;
   std::vector<int> reach_;     // columns to either side, per row offset 0, 1, ...
   double cell_x_, cell_y_;     // m
   double inv_l_;               // 1/m
   double pair_factor_;         // alpha (pi/6) d^2: f_ij = pair_factor_ * shape(q)
-  std::vector<int> cell_of_, start_, order_;
+  CellList cells_;                 // the particles in cell order
   std::vector<double> xs_, ys_;    // positions in cell order
   std::vector<double> acc_[kStrips];  // per-strip sums of shape(q_ij), cell order
   std::vector<double> solids_sum_;

@@ -1,9 +1,10 @@
 #include "solver/dem/dem.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
+#include <array>
 #include <cmath>
+
+#include "solver/util/parallel_for.hpp"
 
 namespace bubblebed {
 
@@ -70,27 +71,11 @@ void Dem::sort_particles(Particles& p) {
 }
 
 // The three hot loops of a step are kernels over an index range with
-// restrict-qualified arguments: each thread of a plain `omp parallel`
-// region calls one on its share, so the compiler sees them as ordinary
-// functions (the outlined body of `omp parallel for` re-reads captured
-// pointers after every store and runs some 7% slower, measured).
+// restrict-qualified arguments, each thread calling one on its share
+// (util/parallel_for.hpp), threaded from the first particle on.
 namespace {
 
-// Runs kernel(begin, end) on each thread's share of [0, n), in static
-// blocks, and returns the largest of the values the kernels return. With
-// one thread it calls the kernel directly: libgomp allocates for every
-// single-thread parallel region, and the step loop must not allocate.
-template <class Kernel>
-double for_thread_shares(long n, Kernel&& kernel) {
-  if (omp_get_max_threads() == 1) return kernel(0L, n);
-  double result = 0.0;
-#pragma omp parallel reduction(max : result)
-  {
-    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
-    result = kernel(n * t / threads, n * (t + 1) / threads);
-  }
-  return result;
-}
+constexpr long kThreadFromItems = 1;
 
 // v += dt/2 F/m, omega += dt/2 T/I, x += dt v. Returns the largest squared
 // displacement from (x0, y0) (0 if x0 is null).
@@ -173,7 +158,8 @@ inline void wall_contact(const SteppedContactLaw& law, double overlap, double nx
 }
 
 struct GatherKernelArgs {
-  double h, hi, hg, r, width, height, near;
+  double h, hi, hg, r, near;
+  DemGeometry box;
   SteppedContactLaw wall;
 };
 
@@ -188,13 +174,10 @@ void gather_kick_kernel(long begin, long end, const GatherKernelArgs& a,
                         double* __restrict fxo, double* __restrict fyo, double* __restrict tqo,
                         const double* __restrict ex, const double* __restrict ey,
                         double* const* xw) {
-  const double h = a.h, hi = a.hi, hg = a.hg, r = a.r, W = a.width, H = a.height;
+  const double h = a.h, hi = a.hi, hg = a.hg, r = a.r, W = a.box.width, H = a.box.height;
   const double near = a.near;
   const SteppedContactLaw law = a.wall;
-  double* __restrict xw0 = xw[0];
-  double* __restrict xw1 = xw[1];
-  double* __restrict xw2 = xw[2];
-  double* __restrict xw3 = xw[3];
+  double* __restrict const wall_xi[4] = {xw[0], xw[1], xw[2], xw[3]};
   for (long i = begin; i < end; ++i) {
     double fx = 0.0, fy = 0.0, ft_sum = 0.0;
     const int own_end = start[i + 1], rev_end = rev_start[i + 1];
@@ -215,10 +198,10 @@ void gather_kick_kernel(long begin, long end, const GatherKernelArgs& a,
     // need their history reset).
     const double xi_ = x[i], yi = y[i];
     if (xi_ < near || xi_ > W - near || yi < near || yi > H - near) {
-      wall_contact(law, r - xi_, -1.0, 0.0, vx[i], vy[i], w[i], r, xw0[i], fx, fy, tq);
-      wall_contact(law, xi_ + r - W, 1.0, 0.0, vx[i], vy[i], w[i], r, xw1[i], fx, fy, tq);
-      wall_contact(law, r - yi, 0.0, -1.0, vx[i], vy[i], w[i], r, xw2[i], fx, fy, tq);
-      wall_contact(law, yi + r - H, 0.0, 1.0, vx[i], vy[i], w[i], r, xw3[i], fx, fy, tq);
+      const std::array<double, 4> overlap = wall_overlaps(xi_, yi, r, a.box);
+      for (int k = 0; k < 4; ++k)
+        wall_contact(law, overlap[k], kWallNormals[k].nx, kWallNormals[k].ny, vx[i], vy[i], w[i],
+                     r, wall_xi[k][i], fx, fy, tq);
     }
     fxo[i] = fx;
     fyo[i] = fy;
@@ -239,11 +222,11 @@ void Dem::kick_drift(Particles& p, double dt) {
   const bool have_ref = list_.x_ref().size() == p.size();
   const double* x0 = have_ref ? list_.x_ref().data() : nullptr;
   const double* y0 = have_ref ? list_.y_ref().data() : nullptr;
-  max_disp2_ = for_thread_shares(n, [&](long begin, long end) {
+  max_disp2_ = parallel_max(n, [&](long begin, long end) {
     return kick_drift_kernel(begin, end, dt, h, hi, hg, p.x.data(), p.y.data(), p.vx.data(),
                              p.vy.data(), p.omega.data(), p.fx.data(), p.fy.data(),
                              p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), x0, y0);
-  });
+  }, kThreadFromItems);
 }
 
 // Force of every listed pair, once per pair, into per-pair storage.
@@ -255,12 +238,11 @@ void Dem::compute_contact_forces(Particles& p, double dt) {
   const double d = diameter_;
   const double reach = 2.0 * d + 4.0 * std::sqrt(list_.rebuild_displacement2());  // 2d + 2 skin
   const PairKernelArgs args{d, radius_, 0.25 * reach * reach * dt * dt, at_step(pair_, dt)};
-  for_thread_shares(np, [&](long begin, long end) {
+  parallel_for(np, [&](long begin, long end) {
     pair_force_kernel(begin, end, args, list_.firsts(), list_.partners(), p.x.data(),
                       p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), list_.history(),
                       pfx_.data(), pfy_.data(), pft_.data());
-    return 0.0;
-  });
+  }, kThreadFromItems);
 }
 
 // Per particle: pair forces in a fixed order, walls, then the second kick.
@@ -272,19 +254,17 @@ void Dem::gather_and_kick(Particles& p, double dt) {
                               0.5 * dt / inertia_,
                               0.5 * dt * gravity_,
                               radius_,
-                              box_.width,
-                              box_.height,
                               radius_ + 2.0 * std::sqrt(list_.rebuild_displacement2()),
+                              box_,
                               at_step(wall_, dt)};
   double* xw[4] = {p.xi_wall[0].data(), p.xi_wall[1].data(), p.xi_wall[2].data(),
                    p.xi_wall[3].data()};
-  for_thread_shares(n, [&](long begin, long end) {
+  parallel_for(n, [&](long begin, long end) {
     gather_kick_kernel(begin, end, args, list_.start_array(), list_.rev_start_array(),
                        list_.rev_pairs(), pfx_.data(), pfy_.data(), pft_.data(), p.x.data(),
                        p.y.data(), p.vx.data(), p.vy.data(), p.omega.data(), p.fx.data(),
                        p.fy.data(), p.torque.data(), p.fx_ext.data(), p.fy_ext.data(), xw);
-    return 0.0;
-  });
+  }, kThreadFromItems);
 }
 
 double Dem::kinetic_energy(const Particles& p) const {
@@ -309,8 +289,7 @@ double Dem::potential_energy(const Particles& p) const {
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     pe += mass_ * gravity_ * p.y[i];
-    const double ov[4] = {radius_ - p.x[i], p.x[i] + radius_ - box_.width, radius_ - p.y[i],
-                          p.y[i] + radius_ - box_.height};
+    const std::array<double, 4> ov = wall_overlaps(p.x[i], p.y[i], radius_, box_);
     for (int wl = 0; wl < 4; ++wl)
       if (ov[wl] > 0.0)
         pe += 0.5 * wall_.kn * ov[wl] * ov[wl] + 0.5 * wall_.kt * p.xi_wall[wl][i] * p.xi_wall[wl][i];
@@ -328,8 +307,8 @@ double Dem::max_overlap(const Particles& p) const {
   }
   double worst = diameter_ - std::sqrt(closest2);
   for (std::size_t i = 0; i < p.size(); ++i)
-    worst = std::max({worst, radius_ - p.x[i], p.x[i] + radius_ - box_.width, radius_ - p.y[i],
-                      p.y[i] + radius_ - box_.height});
+    for (double overlap : wall_overlaps(p.x[i], p.y[i], radius_, box_))
+      worst = std::max(worst, overlap);
   return worst;
 }
 
@@ -345,8 +324,7 @@ void Dem::contacts_per_particle(const Particles& p, std::vector<int>& out) const
     }
   }
   for (std::size_t i = 0; i < p.size(); ++i)
-    out[i] += (p.x[i] < radius_) + (p.x[i] + radius_ > box_.width) + (p.y[i] < radius_) +
-              (p.y[i] + radius_ > box_.height);
+    for (double overlap : wall_overlaps(p.x[i], p.y[i], radius_, box_)) out[i] += overlap > 0.0;
 }
 
 }  // namespace bubblebed

@@ -17,14 +17,11 @@
 #include <vector>
 
 #include "solver/dem/neighbour_list.hpp"
+#include "solver/dem/walls.hpp"
 #include "solver/laws/contact_law.hpp"
 #include "solver/dem/particles.hpp"
 
 namespace bubblebed {
-
-struct DemGeometry {
-  double width, height;   // m, walls at x = 0, x = width, y = 0, y = height
-};
 
 // What the DEM is given (run/module_parameters.hpp maps a Case to it).
 struct DemParameters {

@@ -149,6 +149,7 @@ class GasSolver {
   void validate_input(const GasStepInput& in) const;
   void begin_step(const GasStepInput& in);
   void compute_mass_fluxes();
+  void compute_pseudo_velocities();
   void assemble_u_momentum(const GasStepInput& in);
   void assemble_v_momentum(const GasStepInput& in);
   void add_van_leer_correction();

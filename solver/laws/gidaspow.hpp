@@ -22,8 +22,11 @@
 // Validity: 0 < eps <= 1 (beta = 0 at eps = 1). Eq (8) at 0.8 gives a
 //   different value from eq (7): beta jumps at the switch; this is the model
 //   (MODEL.md section 7), and exactly at eps = 0.8 eq (8) applies.
-// Eq (8) as printed differs from the textbook Wen-Yu form (whose viscous
-// term goes as eps^-1.65); the paper's exponents are kept.
+// Eq (8) is the textbook Wen-Yu law, beta = (3/4) C_d eps (1 - eps) rho
+// |u - v| eps^-2.65 / d with C_d = 24 / Re_p (1 + 0.15 Re_p^0.687) and the
+// Reynolds number built on the gas fraction, Re_p = eps rho d |u - v| / mu,
+// multiplied out: 18 = (3/4) 24 and 2.7 = 18 x 0.15, mu^(1 - 0.687),
+// d^(0.687 - 2), eps^(0.687 - 2.65).
 #pragma once
 
 #include <cmath>

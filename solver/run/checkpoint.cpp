@@ -181,10 +181,12 @@ CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particl
       throw std::runtime_error("checkpoint " + path + ": trailing bytes after the state "
                                "(written by another version?)");
     if (run) {
-      if (state.empty()) throw std::runtime_error("checkpoint " + path + " holds a packing, not a run");
+      if (state.empty())
+        throw std::runtime_error("checkpoint " + path + " holds a packing, not a run");
       ByteReader s(state);
       read_run_state(s, path, *run, p);
-      if (!s.at_end()) throw std::runtime_error("checkpoint " + path + ": trailing run-state bytes");
+      if (!s.at_end())
+        throw std::runtime_error("checkpoint " + path + ": trailing run-state bytes");
     }
     return h;
   } catch (const TruncatedBytes& e) {

@@ -24,7 +24,8 @@ DiagnosticsRow measure(const Simulation& s, const StepTimes& mean_ms) {
   row.pressure_probe = line.pressure;
   row.bed_height_top = bed_height_top(p, r);
   row.bed_height_p99 = bed_height_percentile(p, r, 0.99);
-  row.bed_height_profile = bed_height_profile(s.grid(), s.coupling().grid_porosity().area_porosity());
+  row.bed_height_profile =
+      bed_height_profile(s.grid(), s.coupling().grid_porosity().area_porosity());
   row.kinetic_energy = s.dem().kinetic_energy(p);
   row.max_overlap = s.dem().max_overlap(p) / c.particle_diameter;
   row.gas_mass_residual = s.gas_report().mass_residual;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "solver/run/checkpoint.hpp"
+#include "solver/run/guards.hpp"
 
 namespace bubblebed {
 namespace {
@@ -16,9 +17,6 @@ using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
-
-// Largest overlap a guard allows, in d_p.
-constexpr double kMaxOverlapFraction = 0.1;
 
 }  // namespace
 
@@ -86,74 +84,14 @@ void Simulation::step() {
   // the kernel sum's time not hidden behind the gas step
   times_.local_porosity = seconds(t2, t3) - gas_seconds + coupling_.local_porosity_seconds();
   times_.grid_porosity = seconds(t1, t2) + seconds(t3, t4) - coupling_.local_porosity_seconds();
-  check_guards();
+  const std::string failure = guard_failure(case_, particles_, dem_, gas_, gas_report_);
+  if (!failure.empty()) fail(failure);
 }
 
 void Simulation::fail(const std::string& what) const {
   std::ostringstream msg;
   msg << what << " at t = " << time() << " s (step " << steps_ << ")";
   throw StabilityError(msg.str());
-}
-
-// The numerical-stability guards: NaN/Inf, a particle outside the domain,
-// an overlap above 10% of d_p, a gas CFL number above 1, SIMPLER not
-// converging.
-void Simulation::check_guards() const {
-  if (!gas_report_.converged) {
-    std::ostringstream m;
-    m << "SIMPLER did not converge in " << gas_report_.outer_iterations
-      << " outer iterations (mass residual " << gas_report_.mass_residual << " > "
-      << case_.gas_mass_tolerance << ", gas_mass_tolerance)";
-    fail(m.str());
-  }
-  double cfl = 0.0;
-  const XFaceField& u = gas_.u();
-  const YFaceField& v = gas_.v();
-  for (std::size_t k = 0; k < u.size(); ++k) {
-    if (!std::isfinite(u[k]))
-      fail("non-finite gas velocity u at x-face (" + std::to_string(k % u.ni()) + ", " +
-           std::to_string(k / u.ni()) + ")");
-    cfl = std::max(cfl, std::abs(u[k]) / grid_.dx);
-  }
-  for (std::size_t k = 0; k < v.size(); ++k) {
-    if (!std::isfinite(v[k]))
-      fail("non-finite gas velocity v at y-face (" + std::to_string(k % v.ni()) + ", " +
-           std::to_string(k / v.ni()) + ")");
-    cfl = std::max(cfl, std::abs(v[k]) / grid_.dy);
-  }
-  for (std::size_t k = 0; k < gas_.p().size(); ++k)
-    if (!std::isfinite(gas_.p()[k])) fail("non-finite gas pressure");
-  cfl *= case_.cfd_dt;
-  if (!(cfl <= 1.0)) {
-    std::ostringstream m;
-    m << "gas CFL number " << cfl << " above 1";
-    fail(m.str());
-  }
-  const Particles& p = particles_;
-  const double w = case_.domain_width, h = case_.domain_height;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!std::isfinite(p.vx[i] + p.vy[i] + p.omega[i] + p.fx_ext[i] + p.fy_ext[i])) {
-      std::ostringstream m;
-      m << "non-finite velocity or gas force of particle " << p.id[i] << " (at (" << p.x[i]
-        << ", " << p.y[i] << ") m, v = (" << p.vx[i] << ", " << p.vy[i] << ") m/s, gas force ("
-        << p.fx_ext[i] << ", " << p.fy_ext[i] << ") N, local porosity " << p.local_porosity[i]
-        << ")";
-      fail(m.str());
-    }
-    if (!(p.x[i] >= 0.0 && p.x[i] <= w && p.y[i] >= 0.0 && p.y[i] <= h)) {
-      std::ostringstream m;
-      m << "particle " << p.id[i] << " outside the domain at (" << p.x[i] << ", " << p.y[i]
-        << ") m";
-      fail(m.str());
-    }
-  }
-  const double overlap = dem_.max_overlap(p) / case_.particle_diameter;
-  if (!(overlap <= kMaxOverlapFraction)) {
-    std::ostringstream m;
-    m << "particle overlap " << 100.0 * overlap << "% of d_p above " << 100 * kMaxOverlapFraction
-      << "%";
-    fail(m.str());
-  }
 }
 
 // The checkpoint's layout is run/checkpoint.cpp's; the run state besides

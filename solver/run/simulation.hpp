@@ -44,7 +44,9 @@ struct StepTimes {
     gas += o.gas;
     return *this;
   }
-  StepTimes scaled(double f) const { return {dem * f, local_porosity * f, grid_porosity * f, gas * f}; }
+  StepTimes scaled(double f) const {
+    return {dem * f, local_porosity * f, grid_porosity * f, gas * f};
+  }
   double sum() const { return dem + local_porosity + grid_porosity + gas; }
 };
 
@@ -82,7 +84,6 @@ class Simulation {
   void load(const std::string& path);
 
  private:
-  void check_guards() const;
   [[noreturn]] void fail(const std::string& what) const;
 
   Case case_;

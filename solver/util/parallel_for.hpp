@@ -2,7 +2,12 @@
 // kernel(begin, end) on each: for loops whose iterations are independent
 // (so the result does not depend on the thread count). With one thread, or
 // fewer than `min_items` items, no parallel region is entered (libgomp
-// allocates on a region's first use by a team).
+// allocates on a region's first use by a team, and for every single-thread
+// region: a step loop must not allocate). Each thread of a plain `omp
+// parallel` region calls the kernel on its share, so the compiler sees the
+// kernel as an ordinary function (the outlined body of `omp parallel for`
+// re-reads captured pointers after every store and ran some 7% slower in
+// the DEM, measured).
 #pragma once
 
 #include <omp.h>
@@ -20,6 +25,20 @@ void parallel_for(long n, Kernel&& kernel, long min_items = 1024) {
     const long threads = omp_get_num_threads(), t = omp_get_thread_num();
     kernel(n * t / threads, n * (t + 1) / threads);
   }
+}
+
+// parallel_for of a kernel that returns a value >= 0: the largest of the
+// values the kernels return (0 for n = 0).
+template <class Kernel>
+double parallel_max(long n, Kernel&& kernel, long min_items = 1024) {
+  if (n < min_items || omp_get_max_threads() == 1) return kernel(0L, n);
+  double result = 0.0;
+#pragma omp parallel reduction(max : result)
+  {
+    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
+    result = kernel(n * t / threads, n * (t + 1) / threads);
+  }
+  return result;
 }
 
 }  // namespace bubblebed

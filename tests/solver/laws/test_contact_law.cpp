@@ -5,16 +5,12 @@
 // which leaves contact (x = 0 again) at t_c = pi / w_d with velocity
 // -v0 exp(-eta t_c / 2m), so e = exp(-eta pi / (2 m w_d)).
 // Plus the Coulomb limit of the Cundall-Strack tangential spring and the
-// force signs of the engine (dem.cpp) for a pair and a wall.
+// force signs (the engine's: tests/solver/dem/test_dem_forces.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "solver/run/module_parameters.hpp"
-#include "solver/config/case.hpp"
 #include "solver/laws/contact_law.hpp"
-#include "solver/dem/dem.hpp"
-#include "solver/dem/particles.hpp"
 
 using namespace bubblebed;
 
@@ -33,12 +29,6 @@ const double kKn = 200.0;
 double oscillator_restitution(double k, double eta, double m) {
   const double wd = std::sqrt(k / m - (eta / (2.0 * m)) * (eta / (2.0 * m)));
   return std::exp(-eta * kPi / (2.0 * m * wd));
-}
-
-int index_of(const Particles& p, int id) {
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (p.id[i] == id) return static_cast<int>(i);
-  return -1;
 }
 
 }  // namespace
@@ -120,49 +110,4 @@ TEST(ContactLaw, ForceSigns) {
   EXPECT_LT(contact_force(law, delta, 0.0, 1e-3, dt, xi).ft, 0.0);
   xi = 0.0;
   EXPECT_GT(contact_force(law, delta, 0.0, -1e-3, dt, xi).ft, 0.0);
-}
-
-// The engine applies those forces with the right signs: two overlapping
-// particles closing at v_rel are pushed apart by k_n delta + eta_n rate
-// (eta_n of m_eff = m/2), and a particle pressed into the floor is pushed up
-// by k_n delta + eta_n rate (eta_n of m_eff = m), where rate is the
-// semi-implicit end-of-step approach rate (v - h k delta) / (1 + h eta),
-// h = dt / (2 m_eff). Velocities in the force are the half-step ones, which
-// equal the initial ones when the old forces are zero.
-TEST(ContactLaw, EngineForcesPushApart) {
-  Case c;
-  c.gravity = 0.0;
-  c.domain_width = c.domain_height = 0.02;
-  const double d = c.particle_diameter, r = 0.5 * d, dt = 1e-9;
-  {
-    Dem dem(module_parameters(c).dem, 2);
-    Particles p;
-    p.resize(2);
-    p.x = {0.01 - 0.5 * d + 5e-6, 0.01 + 0.5 * d - 5e-6};
-    p.y = {0.01, 0.01};
-    p.vx = {0.1, -0.1};
-    dem.step(p, dt);
-    const int a = index_of(p, 0), b = index_of(p, 1);
-    const double delta = d - (p.x[b] - p.x[a]);
-    const double eta = normal_damping(kKn, c.restitution, kPairMass), h = 0.5 * dt / kPairMass;
-    const double fn = kKn * delta + eta * (0.2 - h * kKn * delta) / (1.0 + h * eta);
-    EXPECT_GT(delta, 0.0);
-    EXPECT_NEAR(p.fx[a], -fn, 1e-9 * fn);
-    EXPECT_NEAR(p.fx[b], fn, 1e-9 * fn);
-    EXPECT_NEAR(p.fy[a], 0.0, 1e-12 * fn);
-  }
-  {
-    Dem dem(module_parameters(c).dem, 1);
-    Particles p;
-    p.resize(1);
-    p.x = {0.01};
-    p.y = {r - 5e-6};
-    p.vy = {-0.1};
-    dem.step(p, dt);
-    const double delta = r - p.y[0];
-    const double eta = normal_damping(kKn, c.restitution, kMass), h = 0.5 * dt / kMass;
-    const double fn = kKn * delta + eta * (0.1 - h * kKn * delta) / (1.0 + h * eta);
-    EXPECT_NEAR(p.fy[0], fn, 1e-9 * fn);
-    EXPECT_NEAR(p.fx[0], 0.0, 1e-12 * fn);
-  }
 }

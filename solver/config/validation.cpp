@@ -98,7 +98,8 @@ void check_dem_step(const Case& c) {
 }
 
 // Cells of at least one particle diameter (the disc-overlap split assumes
-// it); MODEL.md section 7 asks for about 3 d_p (a warning, derived.cpp).
+// it); MODEL.md section 7 asks for about 3 d_p (a warning of the start-up
+// report, startup_report.cpp).
 void check_grid(const Case& c) {
   const double dx = c.domain_width / c.grid_nx, dy = c.domain_height / c.grid_ny;
   if (dx < c.particle_diameter) {

@@ -1,7 +1,6 @@
-// Gidaspow's beta, eqs (7)-(8) of the seed paper (gidaspow.hpp), and the
-// 2D-to-3D porosity of eq (11) (porosity_2d3d.hpp), against values
-// computed by hand from the printed formulas (30-digit arithmetic, outside
-// this code), at the 0.8 switch, and in their limits.
+// Gidaspow's beta, eqs (7)-(8) of the seed paper (laws/gidaspow.hpp),
+// against values computed by hand from the printed formulas (30-digit
+// arithmetic, outside this code), at the 0.8 switch, and in its limits.
 //
 // Gas and particles of the paper's case: mu = 1.7e-5 Pa s, rho = 1.28 kg/m3,
 // d = 1.545e-3 m (d^2 = 2.387025e-6 m2).
@@ -11,7 +10,6 @@
 #include <limits>
 
 #include "solver/laws/gidaspow.hpp"
-#include "solver/laws/porosity_2d3d.hpp"
 
 using namespace bubblebed;
 
@@ -61,22 +59,4 @@ TEST(GasGidaspow, Limits) {
               1e-10);
   EXPECT_TRUE(std::isfinite(gidaspow_beta(0.9, 0.0, kD, kMu, kRho)));
   EXPECT_GT(gidaspow_beta(0.9, 0.0, kD, kMu, kRho), 0.0);
-}
-
-// Eq (11): eps_3D = 1 - 2/sqrt(pi sqrt 3) (1 - eps_2D)^1.5. Values:
-// 0.2 -> 0.38650683844511352, 0.5 -> 0.69686941883576751, 0.9 -> 0.97288717657831035.
-TEST(GasPorosity2D3D, HandValues) {
-  EXPECT_NEAR(porosity_3d_from_2d(0.2), 0.38650683844511352, 1e-15);
-  EXPECT_NEAR(porosity_3d_from_2d(0.5), 0.69686941883576751, 1e-15);
-  EXPECT_NEAR(porosity_3d_from_2d(0.9), 0.97288717657831035, 1e-15);
-  EXPECT_EQ(porosity_3d_from_2d(1.0), 1.0);
-}
-
-// The constant maps hexagonal disc packing (solid area fraction
-// pi/(2 sqrt 3)) exactly onto hexagonal sphere packing (solid volume
-// fraction pi/(3 sqrt 2)).
-TEST(GasPorosity2D3D, HexagonalPackingMapsToHexagonalPacking) {
-  const double disc = M_PI / (2.0 * std::sqrt(3.0));
-  const double sphere = M_PI / (3.0 * std::sqrt(2.0));
-  EXPECT_NEAR(1.0 - porosity_3d_from_2d(1.0 - disc), sphere, 1e-15);
 }

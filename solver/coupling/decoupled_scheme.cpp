@@ -1,0 +1,95 @@
+// The decoupled scheme (coupling.hpp, the paper's model): the gas feels
+// the grid-scale Gidaspow source of eqs (6)-(8) on the faces; each
+// particle feels the drag of eqs (4)-(5) at its local porosity, eqs (1)-(3).
+#include <chrono>
+#include <cmath>
+
+#include "solver/coupling/coupling.hpp"
+#include "solver/coupling/coupling_support.hpp"
+#include "solver/laws/gidaspow.hpp"
+#include "solver/laws/particle_drag.hpp"
+#include "solver/util/parallel_for.hpp"
+
+namespace bubblebed {
+
+using coupling_detail::seconds_since;
+
+// Eqs (6)-(8) on the faces: eps_g and v_p of the two cells of a face
+// (v_p weighted by their solid areas), the slip from the face-normal gas
+// velocity and the mean tangential one of the two cells.
+void Coupling::decoupled_face_sources(const GasSolver& gas) {
+  const Grid& g = grid_;
+  const int nx = g.nx, ny = g.ny;
+  const CellField &eps = grid_porosity_.porosity(), &area = grid_porosity_.solid_area(),
+                  &up = grid_porosity_.particle_u(), &vp = grid_porosity_.particle_v();
+  const XFaceField& u = gas.u();
+  const YFaceField& v = gas.v();
+  face_values_at_centres(u, v, gas_uc_, gas_vc_);
+  const double d = params_.diameter, mu = params_.gas_viscosity, rho = params_.gas_density;
+  // mean of cells a and b weighted by solid area (0 without particles)
+  const auto mean_particle = [&](const CellField& f, int a, int b) {
+    const double w = area[a] + area[b];
+    return w > 0.0 ? (area[a] * f[a] + area[b] * f[b]) / w : 0.0;
+  };
+  // one row of x-faces and one of y-faces per task (the faces are independent)
+  const auto x_face = [&](int i, int j) {
+    const int a = (i - 1) + nx * j, b = i + nx * j, f = beta_x_.index(i, j);
+    const double eps_f = 0.5 * (eps[a] + eps[b]);
+    const double vpn = mean_particle(up, a, b), vpt = mean_particle(vp, a, b);
+    const double sn = u[f] - vpn, st = 0.5 * (gas_vc_[a] + gas_vc_[b]) - vpt;
+    beta_x_[f] = gidaspow_beta(eps_f, std::sqrt(sn * sn + st * st), d, mu, rho);
+    vp_x_[f] = vpn;
+  };
+  const auto y_face = [&](int i, int j) {
+    const int a = i + nx * (j - 1), b = j < ny ? i + nx * j : a, f = beta_y_.index(i, j);
+    const double eps_f = 0.5 * (eps[a] + eps[b]);
+    const double vpn = mean_particle(vp, a, b), vpt = mean_particle(up, a, b);
+    const double sn = v[f] - vpn, st = 0.5 * (gas_uc_[a] + gas_uc_[b]) - vpt;
+    beta_y_[f] = gidaspow_beta(eps_f, std::sqrt(sn * sn + st * st), d, mu, rho);
+    vp_y_[f] = vpn;
+  };
+  parallel_for(
+      ny + 1,
+      [&](long j0, long j1) {
+        for (int j = static_cast<int>(j0); j < j1; ++j) {
+          if (j < ny) {
+            beta_x_(0, j) = beta_x_(nx, j) = vp_x_(0, j) = vp_x_(nx, j) = 0.0;  // walls
+            for (int i = 1; i < nx; ++i) x_face(i, j);
+          }
+          if (j == 0)
+            for (int i = 0; i < nx; ++i) beta_y_(i, 0) = vp_y_(i, 0) = 0.0;  // inlet
+          else
+            for (int i = 0; i < nx; ++i) y_face(i, j);
+        }
+      },
+      8);
+}
+
+// Eqs (1)-(5): local porosity (every local_porosity_interval steps) and
+// the drag at the bilinearly interpolated gas velocity.
+void Coupling::decoupled_drag(Particles& p, long step) {
+  const std::size_t n = p.size();
+  if (local_prepared_) {  // summed beside the gas step
+    const auto t0 = std::chrono::steady_clock::now();
+    local_porosity_.finish(p.local_porosity.data());
+    local_seconds_ = seconds_since(t0);
+    local_prepared_ = false;
+  } else if (step % params_.local_porosity_interval == 0) {
+    const auto t0 = std::chrono::steady_clock::now();
+    local_porosity_.compute(p.x.data(), p.y.data(), n, p.local_porosity.data());
+    local_seconds_ = seconds_since(t0);
+  } else {
+    local_seconds_ = 0.0;
+  }
+  const PaperDrag drag(params_.diameter, params_.gas_viscosity, params_.gas_density);
+  parallel_for(static_cast<long>(n), [&](long begin, long end) {
+    for (long i = begin; i < end; ++i) {
+      const double sx = ug_[i] - p.vx[i], sy = vg_[i] - p.vy[i];
+      const double k = drag(p.local_porosity[i], std::sqrt(sx * sx + sy * sy));
+      p.drag_x[i] = k * sx;
+      p.drag_y[i] = k * sy;
+    }
+  });
+}
+
+}  // namespace bubblebed

@@ -1,0 +1,26 @@
+// The numerical-stability guards of a run, checked after every CFD step:
+// SIMPLER not converged, a non-finite gas velocity or pressure, a gas CFL
+// number above 1, a non-finite particle velocity or gas force, a particle
+// outside the domain, an overlap above kMaxOverlapFraction of d_p. The
+// run then stops (Simulation::step() throws StabilityError with the time
+// and the step) and keeps its last checkpoint.
+#pragma once
+
+#include <string>
+
+#include "solver/config/case.hpp"
+#include "solver/dem/dem.hpp"
+#include "solver/dem/particles.hpp"
+#include "solver/gas/gas_solver.hpp"
+
+namespace bubblebed {
+
+// Largest overlap a guard allows, in d_p.
+constexpr double kMaxOverlapFraction = 0.1;
+
+// What tripped, naming the quantity and where ("" if nothing did; no
+// allocation then).
+std::string guard_failure(const Case& c, const Particles& p, const Dem& dem, const GasSolver& gas,
+                          const GasStepReport& report);
+
+}  // namespace bubblebed
