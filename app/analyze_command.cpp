@@ -6,13 +6,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/csv_table.hpp"
+#include "analysis/experiment.hpp"
+#include "analysis/report.hpp"
 #include "app/case_file.hpp"
 #include "render/analysis_plots.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/run/diagnostics.hpp"
-#include "analysis/csv_table.hpp"
-#include "analysis/experiment.hpp"
-#include "analysis/report.hpp"
 
 namespace bubblebed {
 

@@ -8,9 +8,9 @@
 #include <numeric>
 #include <vector>
 
+#include "app/pack_command.hpp"
 #include "solver/config/derived.hpp"
 #include "solver/dem/dem.hpp"
-#include "app/pack_command.hpp"
 
 namespace bubblebed {
 

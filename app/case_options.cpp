@@ -1,9 +1,9 @@
 #include "app/case_options.hpp"
 
-#include "solver/config/case_fields.hpp"
 #include "app/default_case.hpp"
 #include "render/output_fields.hpp"
 #include "render/scenes.hpp"
+#include "solver/config/case_fields.hpp"
 
 namespace bubblebed {
 

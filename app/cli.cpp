@@ -10,15 +10,15 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/bench_command.hpp"
-#include "solver/config/case_fields.hpp"
-#include "app/case_options.hpp"
 #include "app/analyze_command.hpp"
+#include "app/bench_command.hpp"
+#include "app/case_options.hpp"
 #include "app/pack_command.hpp"
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
 #include "app/run_snapshot.hpp"
 #include "app/study_command.hpp"
+#include "solver/config/case_fields.hpp"
 #include "solver/run/packing.hpp"
 #include "solver/util/name_table.hpp"
 

@@ -6,12 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "solver/measures/bed_height.hpp"
-#include "solver/run/checkpoint.hpp"
+#include "app/progress.hpp"
 #include "solver/config/derived.hpp"
 #include "solver/config/startup_report.hpp"
+#include "solver/measures/bed_height.hpp"
+#include "solver/run/checkpoint.hpp"
 #include "solver/run/packing.hpp"
-#include "app/progress.hpp"
 
 namespace bubblebed {
 

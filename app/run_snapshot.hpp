@@ -4,8 +4,8 @@
 // asked for is neither computed nor copied.
 #pragma once
 
-#include "solver/config/case.hpp"
 #include "render/run_output.hpp"
+#include "solver/config/case.hpp"
 #include "solver/run/run_driver.hpp"
 #include "solver/run/simulation.hpp"
 

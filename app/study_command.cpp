@@ -69,10 +69,14 @@ int study_fluidization_command(const Case& c, const std::string& steps_text, std
                     curve[k].dp_std, curve[k].dp_mean / weight);
     out << line;
   }
-  std::snprintf(line, sizeof line,
-                "\ndp reaches 95%% of the weight at U = %.3f m/s (Wen-Yu estimate of minimum "
-                "fluidization: 0.51 m/s)\n",
-                levelling_velocity(curve, weight, 0.95));
+  const double u95 = levelling_velocity(curve, weight, 0.95);
+  if (std::isnan(u95))
+    std::snprintf(line, sizeof line, "\ndp never reaches 95%% of the weight in these steps\n");
+  else
+    std::snprintf(line, sizeof line,
+                  "\ndp reaches 95%% of the weight at U = %.3f m/s (Wen-Yu estimate of minimum "
+                  "fluidization: 0.51 m/s)\n",
+                  u95);
   out << line;
   return 0;
 }

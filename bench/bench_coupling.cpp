@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "solver/config/case.hpp"
-#include "solver/run/checkpoint.hpp"
 #include "solver/coupling/coupling.hpp"
 #include "solver/dem/dem.hpp"
+#include "solver/run/checkpoint.hpp"
 #include "solver/run/packing.hpp"
 #include "solver/run/simulation.hpp"
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "render/plots.hpp"
 #include "analysis/spectrum.hpp"
+#include "render/plots.hpp"
 
 namespace bubblebed::render {
 namespace {

@@ -41,6 +41,24 @@ void view_arrays(const Array (&arrays)[N], const Data& d, Frame& f) {
   }
 }
 
+// The bed and the grid a frame describes, copied between a view and its
+// owning data (either way).
+template <class From, class To>
+void copy_bed(const From& from, To& to) {
+  to.time = from.time;
+  to.diameter = from.diameter;
+  to.width = from.width;
+  to.height = from.height;
+}
+template <class From, class To>
+void copy_grid(const From& from, To& to) {
+  to.time = from.time;
+  to.nx = from.nx;
+  to.ny = from.ny;
+  to.dx = from.dx;
+  to.dy = from.dy;
+}
+
 }  // namespace
 
 OutputSelection OutputSelection::parse(const std::string& option, const std::string& list) {
@@ -79,11 +97,8 @@ std::string output_field_names() {
 
 ParticleFrame ParticleData::frame() const {
   ParticleFrame f;
-  f.time = time;
+  copy_bed(*this, f);
   f.n = x.size();
-  f.diameter = diameter;
-  f.width = width;
-  f.height = height;
   f.x = or_null(x);
   f.y = or_null(y);
   view_arrays(kParticleArrays, *this, f);
@@ -94,21 +109,14 @@ ParticleFrame ParticleData::frame() const {
 
 FieldFrame FieldData::frame() const {
   FieldFrame f;
-  f.time = time;
-  f.nx = nx;
-  f.ny = ny;
-  f.dx = dx;
-  f.dy = dy;
+  copy_grid(*this, f);
   view_arrays(kFieldArrays, *this, f);
   return f;
 }
 
 ParticleData owning(const ParticleFrame& f) {
   ParticleData d;
-  d.time = f.time;
-  d.diameter = f.diameter;
-  d.width = f.width;
-  d.height = f.height;
+  copy_bed(f, d);
   d.x = copy_of(f.x, f.n);
   d.y = copy_of(f.y, f.n);
   own_arrays(kParticleArrays, f, f.n, d);
@@ -119,11 +127,7 @@ ParticleData owning(const ParticleFrame& f) {
 
 FieldData owning(const FieldFrame& f) {
   FieldData d;
-  d.time = f.time;
-  d.nx = f.nx;
-  d.ny = f.ny;
-  d.dx = f.dx;
-  d.dy = f.dy;
+  copy_grid(f, d);
   own_arrays(kFieldArrays, f, static_cast<std::size_t>(f.nx) * f.ny, d);
   return d;
 }

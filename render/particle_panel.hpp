@@ -8,9 +8,9 @@
 
 #include <vtkSmartPointer.h>
 
-#include "solver/util/name_table.hpp"
 #include "render/frames.hpp"
 #include "render/layout.hpp"
+#include "solver/util/name_table.hpp"
 
 class vtkFloatArray;
 class vtkPointGaussianMapper;

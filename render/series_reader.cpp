@@ -3,12 +3,14 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <type_traits>
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkSmartPointer.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
@@ -45,6 +47,18 @@ double field_value(vtkDataObject* data, const char* name, vtkIdType index = 0) {
   return a->GetComponent(index, 0);
 }
 
+// The data set of a VTK XML file read by Reader; throws naming `what`.
+template <class Reader>
+auto read_xml(const std::string& path, const char* what) {
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkSmartPointer<std::remove_pointer_t<decltype(reader->GetOutput())>> data = reader->GetOutput();
+  if (reader->GetErrorCode() != 0 || !data)
+    throw std::runtime_error(std::string("cannot read ") + what + " from " + path);
+  return data;
+}
+
 // The table's arrays that the file holds (components 0 and 1 of a vector).
 template <class Array, std::size_t N, class Data>
 void read_arrays(const Array (&arrays)[N], vtkFieldData* in, Data& d) {
@@ -77,12 +91,8 @@ std::vector<SeriesEntry> read_pvd(const std::string& pvd_path) {
 }
 
 ParticleData load_particles(const std::string& vtu_path) {
-  vtkNew<vtkXMLUnstructuredGridReader> reader;
-  reader->SetFileName(vtu_path.c_str());
-  reader->Update();
-  vtkUnstructuredGrid* grid = reader->GetOutput();
-  if (reader->GetErrorCode() != 0 || !grid || !grid->GetPoints())
-    throw std::runtime_error("cannot read particles from " + vtu_path);
+  const auto grid = read_xml<vtkXMLUnstructuredGridReader>(vtu_path, "particles");
+  if (!grid->GetPoints()) throw std::runtime_error("cannot read particles from " + vtu_path);
   ParticleData d;
   d.time = field_value(grid, "TimeValue");
   d.width = field_value(grid, "bed_size", 0);
@@ -106,14 +116,10 @@ ParticleData load_particles(const std::string& vtu_path) {
 }
 
 FieldData load_fields(const std::string& vti_path) {
-  vtkNew<vtkXMLImageDataReader> reader;
-  reader->SetFileName(vti_path.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
+  const auto image = read_xml<vtkXMLImageDataReader>(vti_path, "fields");
   int dims[3];
   image->GetDimensions(dims);
-  if (reader->GetErrorCode() != 0 || dims[0] < 2 || dims[1] < 2)
-    throw std::runtime_error("cannot read fields from " + vti_path);
+  if (dims[0] < 2 || dims[1] < 2) throw std::runtime_error("cannot read fields from " + vti_path);
   FieldData d;
   d.time = field_value(image, "TimeValue");
   d.nx = dims[0] - 1;

@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "solver/config/case_fields.hpp"
+#include "solver/config/derived.hpp"
 #include "solver/coupling/coupling_scheme.hpp"
 #include "solver/gas/convection_scheme.hpp"
-#include "solver/config/derived.hpp"
 
 namespace bubblebed {
 namespace {

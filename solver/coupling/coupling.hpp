@@ -34,11 +34,11 @@
 #include <string>
 #include <vector>
 
-#include "solver/gas/gas_solver.hpp"
+#include "solver/coupling/coupling_scheme.hpp"
 #include "solver/coupling/grid_porosity.hpp"
 #include "solver/coupling/local_porosity.hpp"
-#include "solver/coupling/coupling_scheme.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/gas/gas_solver.hpp"
 
 namespace bubblebed {
 

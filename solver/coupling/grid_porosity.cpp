@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/util/parallel_for.hpp"
 #include "solver/laws/porosity_2d3d.hpp"
+#include "solver/util/parallel_for.hpp"
 
 namespace bubblebed {
 

@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "solver/coupling/disc_overlap.hpp"
-#include "solver/gas/grid.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/gas/grid.hpp"
 
 namespace bubblebed {
 

@@ -17,9 +17,9 @@
 #include <vector>
 
 #include "solver/dem/neighbour_list.hpp"
+#include "solver/dem/particles.hpp"
 #include "solver/dem/walls.hpp"
 #include "solver/laws/contact_law.hpp"
-#include "solver/dem/particles.hpp"
 
 namespace bubblebed {
 

@@ -19,12 +19,12 @@
 #include <string>
 
 #include "solver/config/case.hpp"
+#include "solver/config/derived.hpp"
 #include "solver/coupling/coupling.hpp"
 #include "solver/dem/dem.hpp"
-#include "solver/config/derived.hpp"
+#include "solver/dem/particles.hpp"
 #include "solver/gas/gas_solver.hpp"
 #include "solver/gas/grid.hpp"
-#include "solver/dem/particles.hpp"
 #include "solver/run/module_parameters.hpp"
 
 namespace bubblebed {

@@ -9,8 +9,8 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "solver/util/random.hpp"
 #include "analysis/spectrum.hpp"
+#include "solver/util/random.hpp"
 
 using namespace bubblebed;
 

@@ -10,9 +10,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "solver/config/case_fields.hpp"
 #include "app/case_options.hpp"
 #include "app/cli.hpp"
+#include "solver/config/case_fields.hpp"
 
 using namespace bubblebed;
 

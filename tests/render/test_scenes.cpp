@@ -13,8 +13,8 @@
 
 #include "render/colour_maps.hpp"
 #include "render/png_file.hpp"
-#include "tests/render/render_test_support.hpp"
 #include "render/scenes.hpp"
+#include "tests/render/render_test_support.hpp"
 
 using namespace bubblebed::render;
 using namespace bubblebed::render::test;

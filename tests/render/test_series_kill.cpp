@@ -26,8 +26,8 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
-#include "tests/render/render_test_support.hpp"
 #include "render/series_writer.hpp"
+#include "tests/render/render_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace bubblebed::render;

@@ -25,9 +25,9 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
-#include "tests/render/render_test_support.hpp"
 #include "render/series_reader.hpp"
 #include "render/series_writer.hpp"
+#include "tests/render/render_test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace bubblebed::render;

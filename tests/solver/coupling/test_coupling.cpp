@@ -11,9 +11,9 @@
 #include <cmath>
 #include <vector>
 
-#include "solver/run/module_parameters.hpp"
 #include "solver/measures/bed_height.hpp"
 #include "solver/measures/probes.hpp"
+#include "solver/run/module_parameters.hpp"
 #include "solver/run/simulation.hpp"
 #include "tests/solver/run/test_bed_support.hpp"
 

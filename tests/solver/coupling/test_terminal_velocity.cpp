@@ -9,10 +9,10 @@
 
 #include <cmath>
 
-#include "solver/run/module_parameters.hpp"
+#include "solver/config/derived.hpp"
 #include "solver/coupling/coupling.hpp"
 #include "solver/dem/dem.hpp"
-#include "solver/config/derived.hpp"
+#include "solver/run/module_parameters.hpp"
 #include "solver/run/simulation.hpp"
 
 using namespace bubblebed;

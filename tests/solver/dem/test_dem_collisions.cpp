@@ -18,11 +18,11 @@
 #include <set>
 #include <utility>
 
-#include "solver/run/module_parameters.hpp"
 #include "solver/config/case.hpp"
-#include "solver/dem/dem.hpp"
 #include "solver/config/derived.hpp"
+#include "solver/dem/dem.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/run/module_parameters.hpp"
 #include "solver/util/random.hpp"
 
 using namespace bubblebed;

@@ -11,18 +11,13 @@
 #include <cmath>
 
 #include "solver/laws/contact_law.hpp"
+#include "tests/solver/default_particle.hpp"
 
 using namespace bubblebed;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
-// Default Case numbers, written out here: d = 1.545 mm, rho = 1150 kg/m3,
-// k_n = 200 N/m; sphere mass m = rho pi d^3 / 6, pair m_eff = m / 2.
-const double kMass = 1150.0 * kPi * 1.545e-3 * 1.545e-3 * 1.545e-3 / 6.0;
-const double kPairMass = 0.5 * kMass;
-const double kKn = 200.0;
+using namespace test;
 
 // e of the damped oscillator above, from eta directly (independent of the
 // zeta formulas in contact_law.hpp).

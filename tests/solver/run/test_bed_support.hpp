@@ -6,9 +6,9 @@
 
 #include <filesystem>
 
-#include "solver/run/module_parameters.hpp"
-#include "solver/run/checkpoint.hpp"
 #include "solver/dem/dem.hpp"
+#include "solver/run/checkpoint.hpp"
+#include "solver/run/module_parameters.hpp"
 #include "solver/run/packing.hpp"
 
 namespace bubblebed::bed_test {

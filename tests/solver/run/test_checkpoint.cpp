@@ -8,9 +8,9 @@
 
 #include <fstream>
 
-#include "solver/run/module_parameters.hpp"
-#include "solver/run/checkpoint.hpp"
 #include "solver/dem/dem.hpp"
+#include "solver/run/checkpoint.hpp"
+#include "solver/run/module_parameters.hpp"
 #include "solver/run/packing.hpp"
 
 using namespace bubblebed;

@@ -13,9 +13,9 @@
 
 #include <cmath>
 
-#include "solver/run/module_parameters.hpp"
-#include "solver/measures/bed_height.hpp"
 #include "solver/dem/dem.hpp"
+#include "solver/measures/bed_height.hpp"
+#include "solver/run/module_parameters.hpp"
 #include "solver/run/packing.hpp"
 
 using namespace bubblebed;
