@@ -4,10 +4,8 @@
 # conversions out of range included, -fno-sanitize-recover: the first
 # finding stops the process) in RelWithDebInfo into build-sanitize/ (or
 # $SANITIZE_BUILD_DIR). Runs
-#   1. the test suite, but for the two fluidization curves: studies of
-#      150 s each in Release (15 min or more under the sanitizers) whose
-#      code, the whole run loop of both schemes, the other tests and step 2
-#      cover;
+#   1. the whole test suite (about 5 min; the fluidization plateau, 1.3 s
+#      of the paper's bed, is 3 of them);
 #   2. the default bed packed and fluidized for 0.3 s at U = 2 m/s (the
 #      heap overflow of issue 9 came from particles thrown into the top
 #      row of cells), which must end with exit code 0 or 3 (a stability
@@ -19,7 +17,7 @@ build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 "$root/scripts/install-deps.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUBBLEBED_SANITIZE=ON
 cmake --build "$build" -j "$(nproc)"
-(cd "$build" && ctest --output-on-failure -j 1 --timeout 900 -E '^Fluidization\.')
+(cd "$build" && ctest --output-on-failure -j 1 --timeout 900)
 
 app="$build/app/bubblebed"
 out="$build/sanitize_run"

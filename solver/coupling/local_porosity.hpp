@@ -23,7 +23,7 @@
 // particles, each summed into its own array by whichever thread claims it
 // and added in a fixed order at the end: the result is the same for any
 // thread count and any claiming order. prepare() / work() / finish() let a
-// caller run the sum beside other work (the gas step, simulation.cpp): any
+// caller run the sum beside other work (the gas step, run/simulation.cpp): any
 // number of threads may call work() between prepare() and finish(). No
 // allocation after the first call.
 #pragma once
