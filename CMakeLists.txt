@@ -48,6 +48,14 @@ find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 find_package(PNG REQUIRED)
 
+# Text files embedded in the binaries by configure_file: read into a
+# variable, and CMake configures again when one changes.
+function(bubblebed_read_embedded var file)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  file(READ ${file} text)
+  set(${var} "${text}" PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(solver)
 add_subdirectory(analysis)
 add_subdirectory(render)

@@ -4,9 +4,8 @@
 # the solver, which it does not include.
 # The experiment's data (cases/reference/vanwachem2001), embedded.
 foreach(name height relative_pressure solids_fraction)
-  set(reference_file ${PROJECT_SOURCE_DIR}/cases/reference/vanwachem2001/${name}.csv)
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${reference_file})
-  file(READ ${reference_file} BUBBLEBED_REFERENCE_${name})
+  bubblebed_read_embedded(BUBBLEBED_REFERENCE_${name}
+                          ${PROJECT_SOURCE_DIR}/cases/reference/vanwachem2001/${name}.csv)
 endforeach()
 configure_file(reference_data.hpp.in ${PROJECT_BINARY_DIR}/generated/analysis/reference_data.hpp @ONLY)
 

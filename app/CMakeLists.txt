@@ -1,8 +1,6 @@
 # app/: the command line (CLI11). The CLI lives in a library so that the
 # tests can drive it; main.cpp only forwards.
-set(BUBBLEBED_DEFAULT_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/vanwachem2001.toml)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${BUBBLEBED_DEFAULT_CASE_FILE})
-file(READ ${BUBBLEBED_DEFAULT_CASE_FILE} BUBBLEBED_DEFAULT_CASE)
+bubblebed_read_embedded(BUBBLEBED_DEFAULT_CASE ${PROJECT_SOURCE_DIR}/cases/vanwachem2001.toml)
 configure_file(default_case.hpp.in ${PROJECT_BINARY_DIR}/generated/app/default_case.hpp @ONLY)
 
 add_library(bubblebed_cli STATIC
