@@ -21,7 +21,9 @@ add_library(bubblebed_solver STATIC
   coupling/grid_porosity.cpp
   coupling/local_porosity.cpp
   measures/bed_height.cpp
-  measures/bubble_area.cpp
+  measures/bubbles.cpp
+  measures/circulation.cpp
+  measures/gas_flux.cpp
   measures/probes.cpp
   config/validation.cpp
   config/case_fields.cpp

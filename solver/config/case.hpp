@@ -67,6 +67,7 @@ struct Case {
   double checkpoint_interval = 0.5;    // s, periodic checkpoints
   double probe_height = 0.045;         // m, the measuring line above the distributor
   double bubble_porosity = 0.8;        // -, eps_g above which a cell is bubble
+  double emulsion_porosity = 0.6;      // -, eps_g below which a cell is emulsion [choice]
 
   // Output (render/): ParaView series, frames, animations.
   double output_interval = 0.02;       // s between .vtu/.vti files, 0 = none

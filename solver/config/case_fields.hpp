@@ -62,6 +62,9 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("probe_height", c.probe_height,
     "height of the measuring line (solids fraction, pressure) [m], in (0, H)");
   f("bubble_porosity", c.bubble_porosity, "eps_g above which a cell counts as bubble [-]");
+  f("emulsion_porosity", c.emulsion_porosity,
+    "eps_g below which a cell counts as emulsion in the gas-flux diagnostics [-], in (0, "
+    "bubble_porosity)");
   f("output_interval", c.output_interval,
     "simulated time between ParaView files (particles.pvd, fields.pvd) [s], 0 = none");
   f("output_fields", c.output_fields,

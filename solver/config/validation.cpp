@@ -188,6 +188,7 @@ void Case::validate() const {
   require_positive("checkpoint_interval", checkpoint_interval, "s");
   require_in_open("probe_height", probe_height, 0.0, domain_height, "m");
   require_in_open("bubble_porosity", bubble_porosity, 0.0, 1.0, "-");
+  require_in_open("emulsion_porosity", emulsion_porosity, 0.0, bubble_porosity, "-");
   check_output(*this);
   require_in_open("pack_fill_fraction", pack_fill_fraction, 0.0, kMaxInsertionAreaFraction, "-");
   require_positive("pack_ke_threshold", pack_ke_threshold, "J");

@@ -12,13 +12,19 @@ double bed_height_top(const Particles& p, double radius) {
   return top + radius;
 }
 
-double bed_height_percentile(const Particles& p, double radius, double q) {
+double bed_height_percentile(const Particles& p, double radius, double q,
+                             std::vector<double>& y) {
   if (p.size() == 0) return 0.0;
-  std::vector<double> y(p.y);
+  y.assign(p.y.begin(), p.y.end());
   const std::size_t k =
       std::min(y.size() - 1, static_cast<std::size_t>(std::floor(q * (y.size() - 1))));
   std::nth_element(y.begin(), y.begin() + k, y.end());
   return y[k] + radius;
+}
+
+double bed_height_percentile(const Particles& p, double radius, double q) {
+  std::vector<double> y;
+  return bed_height_percentile(p, radius, q, y);
 }
 
 // Area of the part of a disc of radius r centred at height yc below h.

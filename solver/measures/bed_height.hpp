@@ -11,6 +11,8 @@
 //               kProfileSurfaceFraction, interpolated between row centres
 #pragma once
 
+#include <vector>
+
 #include "solver/dem/particles.hpp"
 #include "solver/gas/grid.hpp"
 
@@ -18,6 +20,9 @@ namespace bubblebed {
 
 double bed_height_top(const Particles& p, double radius);
 double bed_height_percentile(const Particles& p, double radius, double q);
+// The same with a buffer of the caller's (no allocation once it holds N).
+double bed_height_percentile(const Particles& p, double radius, double q,
+                             std::vector<double>& scratch);
 // Mean disc-area fraction of the bed below h over width W.
 double area_fraction_below(const Particles& p, double radius, double width, double h);
 

@@ -6,22 +6,18 @@
 #include "solver/util/bin_index.hpp"
 
 namespace bubblebed {
-namespace {
 
-// Rows j, j+1 and the weight of j+1 for height y (row centres (j+1/2) dy).
-void row_pair(const Grid& g, double y, int& j, double& w) {
+RowPair row_pair(const Grid& g, double y) {
   const double s = y / g.dy - 0.5;
-  j = clamped_floor(s, 0, g.ny - 2);
-  w = std::clamp(s - j, 0.0, 1.0);
+  const int j = clamped_floor(s, 0, g.ny - 2);
+  return {j, std::clamp(s - j, 0.0, 1.0)};
 }
-
-}  // namespace
 
 LineAverage line_average(const Grid& g, const CellField& porosity, const CellField& pressure,
                          double height) {
-  int j;
-  double w;
-  row_pair(g, height, j, w);
+  const RowPair r = row_pair(g, height);
+  const int j = r.j;
+  const double w = r.w;
   double eps = 0.0, p = 0.0;
   for (int i = 0; i < g.nx; ++i) {
     eps += (1.0 - w) * porosity(i, j) + w * porosity(i, j + 1);

@@ -9,6 +9,15 @@
 
 namespace bubblebed {
 
+// The rows j, j+1 whose centres bracket height y, and the weight w of row
+// j+1 in the linear interpolation between them (clamped at the bottom and
+// top rows).
+struct RowPair {
+  int j;
+  double w;
+};
+RowPair row_pair(const Grid& g, double y);
+
 struct LineAverage {
   double solids_fraction;  // -, 1 - eps_g (3D, floored: the eps of the gas equations)
   double pressure;         // Pa

@@ -1,5 +1,6 @@
 #include "solver/run/diagnostics.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -7,27 +8,26 @@
 #include <vector>
 
 #include "solver/measures/bed_height.hpp"
-#include "solver/measures/bubble_area.hpp"
+#include "solver/measures/bubbles.hpp"
+#include "solver/measures/circulation.hpp"
+#include "solver/measures/gas_flux.hpp"
 #include "solver/measures/probes.hpp"
 
 namespace bubblebed {
 
-DiagnosticsRow measure(const Simulation& s, const StepTimes& mean_ms) {
+void measure_step(const Simulation& s, DiagnosticsRow& row) {
   const Case& c = s.case_parameters();
-  const Particles& p = s.particles();
-  const double r = 0.5 * c.particle_diameter;
+  const Grid& g = s.grid();
   const CellField& eps = s.coupling().porosity();
-  DiagnosticsRow row{};
-  row.time = s.time();
-  const LineAverage line = line_average(s.grid(), eps, s.gas().p(), c.probe_height);
+  const LineAverage line = line_average(g, eps, s.gas().p(), c.probe_height);
   row.solids_fraction_probe = line.solids_fraction;
   row.pressure_probe = line.pressure;
-  row.bed_height_top = bed_height_top(p, r);
-  row.bed_height_p99 = bed_height_percentile(p, r, 0.99);
-  row.bed_height_profile =
-      bed_height_profile(s.grid(), s.coupling().grid_porosity().area_porosity());
-  row.kinetic_energy = s.dem().kinetic_energy(p);
-  row.max_overlap = s.dem().max_overlap(p) / c.particle_diameter;
+  row.bubble_chord_probe = bubble_chord_fraction(g, eps, c.probe_height, c.bubble_porosity);
+  const GasFluxByRegion flux = gas_flux_by_region(g, eps, s.gas().v(), c.probe_height,
+                                                  c.emulsion_porosity, c.bubble_porosity);
+  row.flux_emulsion = flux.emulsion;
+  row.flux_intermediate = flux.intermediate;
+  row.flux_bubble = flux.bubble;
   row.gas_mass_residual = s.gas_report().mass_residual;
   row.gas_outer_iterations = s.gas_report().outer_iterations;
   const MomentumExchange& e = s.coupling().exchange();
@@ -35,9 +35,27 @@ DiagnosticsRow measure(const Simulation& s, const StepTimes& mean_ms) {
   row.imbalance_y = e.imbalance_y();
   row.particle_drag_y = e.particle_drag_y;
   row.gas_drag_y = e.gas_source_y;
-  row.bubble_area = bubble_area(s.grid(), eps, c.bubble_porosity, row.bed_height_p99);
-  row.wall_ms = mean_ms;
-  return row;
+  const StepTimes ms = s.step_times().scaled(1e3);
+  row.wall_dem_ms = ms.dem;
+  row.wall_local_porosity_ms = ms.local_porosity;
+  row.wall_grid_porosity_ms = ms.grid_porosity;
+  row.wall_gas_ms = ms.gas;
+}
+
+void measure_instant(const Simulation& s, DiagnosticsRow& row, std::vector<double>& scratch) {
+  const Case& c = s.case_parameters();
+  const Particles& p = s.particles();
+  const double r = 0.5 * c.particle_diameter;
+  row.time = s.time();
+  row.bed_height_top = bed_height_top(p, r);
+  row.bed_height_p99 = bed_height_percentile(p, r, 0.99, scratch);
+  row.bed_height_profile =
+      bed_height_profile(s.grid(), s.coupling().grid_porosity().area_porosity());
+  row.kinetic_energy = s.dem().kinetic_energy(p);
+  row.max_overlap = s.dem().max_overlap(p) / c.particle_diameter;
+  row.bubble_area =
+      bubble_area(s.grid(), s.coupling().porosity(), c.bubble_porosity, row.bed_height_p99);
+  row.circulation = circulation_index(p, c.domain_width);
 }
 
 std::string probe_tag(double probe_height) {
@@ -47,33 +65,37 @@ std::string probe_tag(double probe_height) {
 }
 
 std::vector<DiagnosticsColumn> diagnostics_columns(double probe_height) {
-  using R = const DiagnosticsRow&;
+  using R = DiagnosticsRow;
+  const Reduction mean = Reduction::mean, largest = Reduction::largest,
+                  instant = Reduction::instant;
   const std::string probe = probe_tag(probe_height);
   return {
-      {"time", "t_s", "%.6f", [](R r) { return r.time; }},
-      {"solids_fraction_probe", "solids_fraction_" + probe, "%.6f",
-       [](R r) { return r.solids_fraction_probe; }},
-      {"pressure_probe", "pressure_" + probe + "_Pa", "%.4f", [](R r) { return r.pressure_probe; }},
-      {"bed_height_top", "bed_height_top_m", "%.6f", [](R r) { return r.bed_height_top; }},
-      {"bed_height_p99", "bed_height_p99_m", "%.6f", [](R r) { return r.bed_height_p99; }},
-      {"bed_height_profile", "bed_height_profile_m", "%.6f",
-       [](R r) { return r.bed_height_profile; }},
-      {"kinetic_energy", "kinetic_energy_J", "%.6e", [](R r) { return r.kinetic_energy; }},
-      {"max_overlap", "max_overlap_dp", "%.5f", [](R r) { return r.max_overlap; }},
-      {"gas_mass_residual", "gas_mass_residual", "%.3e", [](R r) { return r.gas_mass_residual; }},
-      {"gas_outer_iterations", "gas_outer_iterations", "%.0f",
-       [](R r) { return r.gas_outer_iterations; }},
-      {"imbalance_x", "imbalance_x_N", "%.6e", [](R r) { return r.imbalance_x; }},
-      {"imbalance_y", "imbalance_y_N", "%.6e", [](R r) { return r.imbalance_y; }},
-      {"particle_drag_y", "particle_drag_y_N", "%.6e", [](R r) { return r.particle_drag_y; }},
-      {"gas_drag_y", "gas_drag_y_N", "%.6e", [](R r) { return r.gas_drag_y; }},
-      {"bubble_area", "bubble_area_m2", "%.6e", [](R r) { return r.bubble_area; }},
-      {"wall_dem", "wall_dem_ms", "%.4f", [](R r) { return r.wall_ms.dem; }},
-      {"wall_local_porosity", "wall_local_porosity_ms", "%.4f",
-       [](R r) { return r.wall_ms.local_porosity; }},
-      {"wall_grid_porosity", "wall_grid_porosity_ms", "%.4f",
-       [](R r) { return r.wall_ms.grid_porosity; }},
-      {"wall_gas", "wall_gas_ms", "%.4f", [](R r) { return r.wall_ms.gas; }},
+      {"time", "t_s", "%.6f", &R::time, instant},
+      {"solids_fraction_probe", "solids_fraction_" + probe, "%.6f", &R::solids_fraction_probe,
+       mean},
+      {"pressure_probe", "pressure_" + probe + "_Pa", "%.4f", &R::pressure_probe, mean},
+      {"bed_height_top", "bed_height_top_m", "%.6f", &R::bed_height_top, instant},
+      {"bed_height_p99", "bed_height_p99_m", "%.6f", &R::bed_height_p99, instant},
+      {"bed_height_profile", "bed_height_profile_m", "%.6f", &R::bed_height_profile, instant},
+      {"kinetic_energy", "kinetic_energy_J", "%.6e", &R::kinetic_energy, instant},
+      {"max_overlap", "max_overlap_dp", "%.5f", &R::max_overlap, instant},
+      {"gas_mass_residual", "gas_mass_residual", "%.3e", &R::gas_mass_residual, largest},
+      {"gas_outer_iterations", "gas_outer_iterations", "%.3f", &R::gas_outer_iterations, mean},
+      {"imbalance_x", "imbalance_x_N", "%.6e", &R::imbalance_x, mean},
+      {"imbalance_y", "imbalance_y_N", "%.6e", &R::imbalance_y, mean},
+      {"particle_drag_y", "particle_drag_y_N", "%.6e", &R::particle_drag_y, mean},
+      {"gas_drag_y", "gas_drag_y_N", "%.6e", &R::gas_drag_y, mean},
+      {"bubble_area", "bubble_area_m2", "%.6e", &R::bubble_area, instant},
+      {"bubble_chord_probe", "bubble_chord_" + probe, "%.5f", &R::bubble_chord_probe, mean},
+      {"flux_emulsion", "gas_flux_emulsion_" + probe + "_m_s", "%.5f", &R::flux_emulsion, mean},
+      {"flux_intermediate", "gas_flux_intermediate_" + probe + "_m_s", "%.5f",
+       &R::flux_intermediate, mean},
+      {"flux_bubble", "gas_flux_bubble_" + probe + "_m_s", "%.5f", &R::flux_bubble, mean},
+      {"circulation", "circulation_m_s", "%.5f", &R::circulation, instant},
+      {"wall_dem", "wall_dem_ms", "%.4f", &R::wall_dem_ms, mean},
+      {"wall_local_porosity", "wall_local_porosity_ms", "%.4f", &R::wall_local_porosity_ms, mean},
+      {"wall_grid_porosity", "wall_grid_porosity_ms", "%.4f", &R::wall_grid_porosity_ms, mean},
+      {"wall_gas", "wall_gas_ms", "%.4f", &R::wall_gas_ms, mean},
   };
 }
 
@@ -110,25 +132,57 @@ DiagnosticsFile::~DiagnosticsFile() {
 void DiagnosticsFile::write(const DiagnosticsRow& r) {
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     if (k) std::fputc(',', file_);
-    std::fprintf(file_, columns_[k].format, columns_[k].value(r));
+    std::fprintf(file_, columns_[k].format, r.*columns_[k].field);
   }
   std::fputc('\n', file_);
   std::fflush(file_);
 }
 
+void IntervalReduction::add(const DiagnosticsRow& step) {
+  const bool first = steps_ == 0;
+  for (const DiagnosticsColumn& c : columns_) {
+    double& a = acc_.*c.field;
+    const double v = step.*c.field;
+    if (c.reduction == Reduction::mean)
+      a = (first ? 0.0 : a) + v;
+    else if (c.reduction == Reduction::largest)
+      a = first ? v : std::max(a, v);
+    else
+      a = v;
+  }
+  ++steps_;
+}
+
+DiagnosticsRow IntervalReduction::take() {
+  DiagnosticsRow row = steps_ > 0 ? acc_ : DiagnosticsRow{};
+  for (const DiagnosticsColumn& c : columns_)
+    if (c.reduction == Reduction::mean && steps_ > 0) row.*c.field /= steps_;
+  steps_ = 0;
+  return row;
+}
+
 DiagnosticsRecorder::DiagnosticsRecorder(const std::string& path, const Simulation& sim,
                                          long every, bool restart)
-    : file_(path, sim.case_parameters().probe_height, restart, sim.time()), every_(every) {
-  if (!restart) file_.write(measure(sim, {}));
+    : file_(path, sim.case_parameters().probe_height, restart, sim.time()),
+      every_(every),
+      interval_(file_.columns()) {
+  scratch_.reserve(sim.particles().size());
+  if (restart) return;
+  DiagnosticsRow start;  // the state at start: every column its instant
+  measure_step(sim, start);
+  start.wall_dem_ms = start.wall_local_porosity_ms = start.wall_grid_porosity_ms =
+      start.wall_gas_ms = 0.0;
+  measure_instant(sim, start, scratch_);
+  file_.write(start);
 }
 
 void DiagnosticsRecorder::after_step(const Simulation& sim) {
-  since_ += sim.step_times();
-  ++in_sample_;
+  measure_step(sim, step_);
+  interval_.add(step_);
   if (sim.steps() % every_ != 0) return;
-  file_.write(measure(sim, since_.scaled(1e3 / in_sample_)));
-  since_ = {};
-  in_sample_ = 0;
+  DiagnosticsRow row = interval_.take();
+  measure_instant(sim, row, scratch_);
+  file_.write(row);
 }
 
 }  // namespace bubblebed
