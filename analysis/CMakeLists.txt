@@ -15,7 +15,9 @@ add_library(bubblebed_analysis STATIC
   report.cpp
   run_analysis.cpp
   signal_analysis.cpp
+  window_statistics.cpp
   spectrum.cpp
+  steady_analysis.cpp
 )
 # generated headers ("analysis/reference_data.hpp") from the build tree
 target_include_directories(bubblebed_analysis PUBLIC ${PROJECT_SOURCE_DIR}

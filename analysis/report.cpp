@@ -1,6 +1,7 @@
 #include "analysis/report.hpp"
 
 #include <sstream>
+#include <tuple>
 
 #include "analysis/text_format.hpp"
 
@@ -97,6 +98,60 @@ void write_paper_csv(const SignalComparison& c, const std::string& source,
     if (!text.empty()) csv_row(out, c.name, quantity, source, text, "text");
 }
 
+// "m +- s (lo-hi)" of a figure over the windows, with `d` decimals.
+std::string spread(const FigureStats& f, int d) {
+  if (f.n == 0) return "-";
+  return fixed(f.mean, d) + " +- " + fixed(f.std, d) + " [" + fixed(f.min, d) + ", " +
+         fixed(f.max, d) + "]";
+}
+
+void write_steady_rows(const SteadySignal& s, std::ostream& out) {
+  const int d = decimals_for(s.unit);
+  const WindowStatistics& w = s.windows;
+  const SignalAnalysis& e = s.experiment;
+  const bool exp = s.has_experiment && e.coverage != Coverage::missing;
+  const auto ex = [&](double v, int dd) { return exp ? fixed(v, dd) : std::string("-"); };
+  out << "| **" << s.label << "** [" << s.unit << "] | " << w.windows << " windows of "
+      << fixed(w.length_s, 0) << " s | |\n";
+  const std::tuple<const char*, const FigureStats*, int, std::string> rows[] = {
+      {"min", &w.min, d, ex(e.stats.min, d)},
+      {"max", &w.max, d, ex(e.stats.max, d)},
+      {"range", &w.range, d, ex(e.stats.range, d)},
+      {"mean", &w.mean, d, ex(e.stats.mean, d)},
+      {"dominant frequency [Hz]", &w.frequency, 2, ex(e.dominant.frequency_hz, 2)},
+      {"cycles in a window", &w.cycles, 2, ex(e.cycles.cycles, 2)}};
+  for (const auto& [name, f, dd, experiment] : rows)
+    out << "| " << name << " | " << spread(*f, dd) << " | " << experiment << " |\n";
+  if (s.welch.segments > 0)
+    out << "| Welch peak [Hz] | " << fixed(s.welch.dominant.frequency_hz, 2) << " ("
+        << s.welch.segments << " half-overlapping segments of " << fixed(kWelchSegment, 0)
+        << " s, resolution "
+        << fixed(s.welch.dominant.resolution_hz, 2) << " Hz) | |\n";
+}
+
+void write_steady(const SteadyAnalysis& st, std::ostream& out) {
+  if (st.signals.empty()) return;
+  out << "\n## The steady part, t = " << fixed(st.start_s, 0) << "-" << fixed(st.end_s, 1)
+      << " s: every complete window\n\n"
+      << "| signal, figure | this run: mean +- std [min, max] over the windows | experiment "
+         "(its window) |\n| --- | --- | --- |\n";
+  for (const SteadySignal& s : st.signals) write_steady_rows(s, out);
+  const FlowStatistics& f = st.flow;
+  if (!f.present) return;
+  out << "\nThe flow, over windows of " << fixed(st.window_s, 0)
+      << " s (mean +- std [min, max] of the window values):\n\n"
+      << "- bubble chord on the probe line: window mean " << spread(f.chord.mean, 3)
+      << ", window maximum " << spread(f.chord.max, 3) << "\n"
+      << "- bubble passages per second (chord above " << fixed(kPassageOn, 2) << " after below "
+      << fixed(kPassageOff, 2) << "): " << spread(f.passages_per_s, 2) << "\n"
+      << "- superficial gas through the probe line [m/s]: emulsion "
+      << spread(f.flux_emulsion, 3) << ", intermediate " << spread(f.flux_intermediate, 3)
+      << ", bubbles " << spread(f.flux_bubble, 3) << "\n"
+      << "- circulation index (central fifth minus wall fifths, mean particle v_y at 1-8 cm) "
+         "[m/s]: "
+      << spread(f.circulation, 3) << "\n";
+}
+
 }  // namespace
 
 void write_markdown(const RunAnalysis& a, std::ostream& out) {
@@ -128,6 +183,7 @@ void write_markdown(const RunAnalysis& a, std::ostream& out) {
       out << " |\n";
     }
   }
+  write_steady(a.steady, out);
   if (!a.notes.empty()) {
     out << "\nNotes:\n\n";
     for (const auto& n : a.notes) out << "- " << n << "\n";
@@ -162,6 +218,37 @@ void write_spectra_csv(const RunAnalysis& a, std::ostream& out, double max_hz) {
     write(c, "experiment", c.experiment);
   }
   for (const auto& c : a.other_bed_heights) write(c, "run", c.run);
+}
+
+void write_steady_csv(const RunAnalysis& a, std::ostream& out) {
+  out << "signal,figure,statistic,value,unit\n";
+  const auto row = [&](const std::string& signal, const std::string& figure,
+                       const FigureStats& f, const std::string& unit) {
+    const std::pair<const char*, double> stats[] = {
+        {"mean", f.mean}, {"std", f.std}, {"min", f.min}, {"max", f.max}, {"n", f.n}};
+    for (const auto& [name, v] : stats)
+      out << signal << ',' << figure << ',' << name << ',' << number(v) << ',' << unit << '\n';
+  };
+  for (const SteadySignal& s : a.steady.signals) {
+    const WindowStatistics& w = s.windows;
+    row(s.name, "min", w.min, s.unit);
+    row(s.name, "max", w.max, s.unit);
+    row(s.name, "range", w.range, s.unit);
+    row(s.name, "mean", w.mean, s.unit);
+    row(s.name, "dominant_frequency", w.frequency, "Hz");
+    row(s.name, "cycles", w.cycles, "-");
+    if (s.welch.segments > 0)
+      out << s.name << ",welch_peak,value," << number(s.welch.dominant.frequency_hz) << ",Hz\n";
+  }
+  const FlowStatistics& f = a.steady.flow;
+  if (!f.present) return;
+  row("bubble_chord", "window_mean", f.chord.mean, "-");
+  row("bubble_chord", "window_max", f.chord.max, "-");
+  row("bubble_passages", "per_second", f.passages_per_s, "1/s");
+  row("gas_flux_emulsion", "window_mean", f.flux_emulsion, "m/s");
+  row("gas_flux_intermediate", "window_mean", f.flux_intermediate, "m/s");
+  row("gas_flux_bubble", "window_mean", f.flux_bubble, "m/s");
+  row("circulation", "window_mean", f.circulation, "m/s");
 }
 
 }  // namespace bubblebed

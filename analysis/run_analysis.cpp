@@ -81,7 +81,8 @@ RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment
   RunAnalysis a;
   RunSeries run = raw;
   for (Series* s : {&run.solids_fraction, &run.pressure, &run.bed_height_p99, &run.bed_height_top,
-                    &run.bed_height_profile})
+                    &run.bed_height_profile, &run.bubble_chord, &run.flux_emulsion,
+                    &run.flux_intermediate, &run.flux_bubble, &run.circulation})
     if (!s->t_s.empty()) *s = moving_average(*s, kRunSmoothing);
   std::ostringstream line;
   line << "run signals low-passed by a centred " << 1e3 * kRunSmoothing
@@ -119,6 +120,22 @@ RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment
     a.notes.push_back("the run's probe is at " + probe_label(run.probe_height) +
                       ", the experiment's at " + probe_label(kExperimentProbeHeight) +
                       ": the solids fraction and the pressure compare different heights");
+  std::vector<SteadyInput> steady;
+  const Series* series[] = {&run.solids_fraction, &run.pressure, &run.bed_height_p99};
+  for (std::size_t k = 0; k < a.signals.size(); ++k) {
+    const SignalComparison& c = a.signals[k];
+    SteadyInput in;
+    in.signal.name = c.name;
+    in.signal.label = c.label;
+    in.signal.unit = c.unit;
+    in.signal.experiment = c.experiment;
+    in.signal.has_experiment = c.has_experiment;
+    in.series = series[k];
+    in.window_s = c.end_s - c.start_s;  // the paper's window length
+    in.subtract_mean = c.name.rfind("relative_pressure", 0) == 0;
+    steady.push_back(in);
+  }
+  a.steady = analyze_steady(run, steady);
   for (const auto& c : a.signals) add_notes(c, a.notes);
   for (const auto& c : a.other_bed_heights) add_notes(c, a.notes);
   return a;

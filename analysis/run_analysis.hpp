@@ -14,20 +14,11 @@
 #include <vector>
 
 #include "analysis/experiment.hpp"
+#include "analysis/run_series.hpp"
 #include "analysis/signal_analysis.hpp"
+#include "analysis/steady_analysis.hpp"
 
 namespace bubblebed {
-
-// A run's series, from its diagnostics.csv.
-struct RunSeries {
-  double probe_height = kExperimentProbeHeight;  // m, of the two line averages
-  Series solids_fraction;      // -, line average at the probe
-  Series pressure;             // Pa, line average at the probe (absolute)
-  Series bed_height_p99;       // m, the default measure
-  Series bed_height_top;       // m, empty if not in the file
-  Series bed_height_profile;   // m, empty if not in the file
-  double step_s = 1e-3;        // sampling interval of the diagnostics
-};
 
 // The run's signals are low-passed by a centred moving average of this
 // width before they are analysed [choice]: the simulated pressure carries
@@ -58,6 +49,7 @@ struct RunAnalysis {
   std::vector<SignalComparison> other_bed_heights;   // top, profile (run only)
   std::vector<std::string> notes;          // incomplete or missing windows, ...
   std::string smoothing;                   // how the run's signals were low-passed
+  SteadyAnalysis steady;                   // the windows of the steady part
 };
 
 RunAnalysis analyze_run(const RunSeries& run, const ExperimentSeries& experiment);

@@ -171,6 +171,32 @@ PowerSpectrum power_spectrum(const std::vector<double>& values, double step_s,
   return periodogram(values, step_s, values.size() * std::max<std::size_t>(pad_factor, 1), taper);
 }
 
+namespace {
+
+// The largest peak of s at bins k >= k_min, refined by the vertex of the
+// parabola through its bin and the two beside it [Hz]; 0 if none.
+double peak_frequency(const PowerSpectrum& s, std::size_t k_min) {
+  const std::size_t k_last = s.power.size() - 1;
+  if (k_min > k_last) return 0.0;
+  std::size_t k = k_min;
+  for (std::size_t i = k_min; i <= k_last; ++i)
+    if (s.power[i] > s.power[k]) k = i;
+  double offset = 0.0;
+  if (k > 0 && k < k_last) {
+    const double a = s.power[k - 1], b = s.power[k], c = s.power[k + 1];
+    const double curvature = a - 2.0 * b + c;
+    if (b >= a && b >= c && curvature < 0.0) offset = 0.5 * (a - c) / curvature;
+  }
+  return (static_cast<double>(k) + offset) * s.bin_width_hz;
+}
+
+bool is_constant(const std::vector<double>& values) {
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  return *lo == *hi;
+}
+
+}  // namespace
+
 DominantFrequency dominant_frequency(const std::vector<double>& values, double step_s) {
   const std::size_t n = values.size();
   const std::size_t m = next_power_of_two(kPeakPadFactor * n);
@@ -178,25 +204,38 @@ DominantFrequency dominant_frequency(const std::vector<double>& values, double s
   DominantFrequency d;
   d.resolution_hz = 1.0 / (static_cast<double>(n) * step_s);
   d.grid_step_hz = s.bin_width_hz;
-  // A constant signal has no dominant frequency: report 0.
-  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-  if (*lo == *hi) return d;
-  // Search f >= 1/T: below one cycle per window nothing is resolved.
-  const std::size_t k_min = (m + n - 1) / n;
-  const std::size_t k_last = s.power.size() - 1;
-  if (k_min > k_last) return d;
-  std::size_t k = k_min;
-  for (std::size_t i = k_min; i <= k_last; ++i)
-    if (s.power[i] > s.power[k]) k = i;
-  double offset = 0.0;
-  if (k > 0 && k < k_last) {
-    // Vertex of the parabola through bins k-1, k, k+1.
-    const double a = s.power[k - 1], b = s.power[k], c = s.power[k + 1];
-    const double curvature = a - 2.0 * b + c;
-    if (b >= a && b >= c && curvature < 0.0) offset = 0.5 * (a - c) / curvature;
-  }
-  d.frequency_hz = (static_cast<double>(k) + offset) * s.bin_width_hz;
+  // A constant signal has no dominant frequency: report 0. Search f >= 1/T:
+  // below one cycle per window nothing is resolved.
+  if (!is_constant(values)) d.frequency_hz = peak_frequency(s, (m + n - 1) / n);
   return d;
+}
+
+WelchSpectrum welch_spectrum(const std::vector<double>& values, double step_s,
+                             std::size_t segment) {
+  const std::size_t n = values.size();
+  if (segment < 2 || segment > n)
+    throw std::invalid_argument("welch_spectrum: the segment must hold 2 to " +
+                                std::to_string(n) + " samples");
+  const std::size_t m = next_power_of_two(kPeakPadFactor * segment);
+  const std::size_t hop = std::max<std::size_t>(1, segment / 2);
+  WelchSpectrum w;
+  std::vector<double> piece(segment);
+  for (std::size_t start = 0; start + segment <= n; start += hop) {
+    std::copy(values.begin() + static_cast<std::ptrdiff_t>(start),
+              values.begin() + static_cast<std::ptrdiff_t>(start + segment), piece.begin());
+    const PowerSpectrum p = periodogram(piece, step_s, m, Taper::hann);
+    if (w.segments == 0)
+      w.spectrum = p;
+    else
+      for (std::size_t k = 0; k < p.power.size(); ++k) w.spectrum.power[k] += p.power[k];
+    ++w.segments;
+  }
+  for (double& p : w.spectrum.power) p /= static_cast<double>(w.segments);
+  w.dominant.resolution_hz = 1.0 / (static_cast<double>(segment) * step_s);
+  w.dominant.grid_step_hz = w.spectrum.bin_width_hz;
+  if (!is_constant(values))
+    w.dominant.frequency_hz = peak_frequency(w.spectrum, (m + segment - 1) / segment);
+  return w;
 }
 
 CycleCount count_cycles(const Series& clipped, double level, double band) {

@@ -88,6 +88,21 @@ struct DominantFrequency {
 };
 DominantFrequency dominant_frequency(const std::vector<double>& values, double step_s);
 
+// Welch's averaged periodogram (P. D. Welch, IEEE Trans. Audio
+// Electroacoust. 15 (1967) 70): Hann-tapered segments of `segment` samples
+// overlapping by half, each zero-padded as dominant_frequency() pads a
+// window, their power averaged; the dominant frequency its peak at f >=
+// 1/T_segment, refined by the parabola. Spread over many segments of a
+// long run, the peak of a chaotic signal steadies where one window's
+// wanders.
+struct WelchSpectrum {
+  PowerSpectrum spectrum;       // averaged, signal^2 per bin of the padded segment
+  DominantFrequency dominant;   // resolution = 1/T_segment
+  int segments = 0;
+};
+WelchSpectrum welch_spectrum(const std::vector<double>& values, double step_s,
+                             std::size_t segment);
+
 struct CycleCount {
   double cycles = 0.0;   // as defined above
   int crossings = 0;     // alternating level crossings with hysteresis

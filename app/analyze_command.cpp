@@ -49,8 +49,10 @@ RunSeries read_run_series(const fs::path& file, double probe_height,
   const auto name_of = [&](const char* key) { return diagnostics_column_name(key, probe_height); };
   const std::vector<double>& t = require_column(table, name_of("time"), file);
   const std::pair<const char*, bool> used[] = {
-      {"solids_fraction_probe", true}, {"pressure_probe", true}, {"bed_height_p99", true},
-      {"bed_height_top", false},       {"bed_height_profile", false}};
+      {"solids_fraction_probe", true}, {"pressure_probe", true},     {"bed_height_p99", true},
+      {"bed_height_top", false},       {"bed_height_profile", false}, {"bubble_chord_probe", false},
+      {"flux_emulsion", false},        {"flux_intermediate", false},  {"flux_bubble", false},
+      {"circulation", false}};
   std::vector<const std::vector<double>*> columns;
   for (const auto& [key, required] : used) {
     const std::string name = name_of(key);
@@ -84,6 +86,11 @@ RunSeries read_run_series(const fs::path& file, double probe_height,
   run.bed_height_p99 = series(columns[2]);
   run.bed_height_top = series(columns[3]);
   run.bed_height_profile = series(columns[4]);
+  run.bubble_chord = series(columns[5]);
+  run.flux_emulsion = series(columns[6]);
+  run.flux_intermediate = series(columns[7]);
+  run.flux_bubble = series(columns[8]);
+  run.circulation = series(columns[9]);
   run.step_s = median_step(run.solids_fraction.t_s);
   return run;
 }
@@ -133,13 +140,15 @@ int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream&
     a.title = run_dir;
     a.description = describe(c, run);
     a.notes.insert(a.notes.begin(), notes.begin(), notes.end());
-    std::ostringstream markdown, csv, spectra;
+    std::ostringstream markdown, csv, spectra, steady;
     write_markdown(a, markdown);
     write_csv(a, csv);
     write_spectra_csv(a, spectra);
+    write_steady_csv(a, steady);
     write_file(dir / "analysis.md", markdown.str());
     write_file(dir / "analysis.csv", csv.str());
     write_file(dir / "analysis_spectra.csv", spectra.str());
+    write_file(dir / "analysis_steady.csv", steady.str());
     out << markdown.str();
     for (const auto& n : a.notes) err << "warning: " << n << "\n";
     for (const auto& png : render::write_analysis_plots(run_dir, run, embedded_experiment(), a))

@@ -37,7 +37,7 @@ struct DiagnosticsRow {
   double flux_bubble = 0.0;
   double bed_height_top = 0.0;          // m, highest particle top
   double bed_height_p99 = 0.0;          // m, 99th percentile of the tops (the default measure)
-  double bed_height_profile = 0.0;      // m, surface of the solids profile (measures/bed_height.hpp)
+  double bed_height_profile = 0.0;      // m, the solids profile's surface (measures/bed_height)
   double kinetic_energy = 0.0;          // J
   double max_overlap = 0.0;             // d_p
   double gas_mass_residual = 0.0;       // -

@@ -44,19 +44,24 @@ struct RunDir {
 
 // Known signals: solids fraction 0.3 + 0.2 sin(2 pi 2.75 t), pressure
 // 900 + 150 sin(2 pi 2.3 t) Pa, bed heights 0.12 + 0.02 sin(2 pi 2.5 t) m,
-// sampled every 1 ms up to end_time; columns in a shuffled order with an
-// extra one, to be read by name.
+// a bubble chord of 0.3 for 0.1 s in every 0.4 s (2.5 passages per
+// second), the gas flux 0.5, 0.25, 0.15 m/s through emulsion, intermediate
+// and bubbles, a circulation of 0.3 m/s; sampled every 1 ms up to
+// end_time; columns in a shuffled order with an extra one, to be read by
+// name.
 std::string diagnostics(double end_time) {
   std::ostringstream out;
   out << "t_s,kinetic_energy_J,pressure_45mm_Pa,solids_fraction_45mm,bed_height_top_m,"
-         "bed_height_p99_m,bed_height_profile_m\n";
+         "bed_height_p99_m,bed_height_profile_m,bubble_chord_45mm,gas_flux_emulsion_45mm_m_s,"
+         "gas_flux_intermediate_45mm_m_s,gas_flux_bubble_45mm_m_s,circulation_m_s\n";
   char row[256];
   for (int i = 0; i * 1e-3 <= end_time + 1e-9; ++i) {
     const double t = i * 1e-3;
     const double h = 0.12 + 0.02 * std::sin(2.0 * M_PI * 2.5 * t);
-    std::snprintf(row, sizeof row, "%.3f,1e-6,%.9g,%.9g,%.9g,%.9g,%.9g\n", t,
-                  900.0 + 150.0 * std::sin(2.0 * M_PI * 2.3 * t),
-                  0.3 + 0.2 * std::sin(2.0 * M_PI * 2.75 * t), h + 0.004, h, h - 0.003);
+    const double chord = (i % 400) >= 200 && (i % 400) < 300 ? 0.3 : 0.0;
+    std::snprintf(row, sizeof row, "%.3f,1e-6,%.9g,%.9g,%.9g,%.9g,%.9g,%.2f,0.5,0.25,0.15,0.3\n",
+                  t, 900.0 + 150.0 * std::sin(2.0 * M_PI * 2.3 * t),
+                  0.3 + 0.2 * std::sin(2.0 * M_PI * 2.75 * t), h + 0.004, h, h - 0.003, chord);
     out << row;
   }
   return out.str();
@@ -146,6 +151,34 @@ TEST(AnalyzeCommand, ProbeColumnsAreFoundByTheProbeHeight) {
             std::string::npos) << o.out;
   const std::string csv = read_text(dir.path / "analysis.csv");
   EXPECT_NEAR(csv_value(csv, "solids_fraction_60mm", "dominant_frequency", "run"), 2.75, 0.0275);
+}
+
+// The value of (signal, figure, statistic) in an analysis_steady.csv text.
+double steady_value(const std::string& csv, const std::string& signal, const std::string& figure,
+                    const std::string& statistic) {
+  return csv_value(csv, signal, figure, statistic);
+}
+
+// A 12 s run: every complete window from 2 s (five of 2 s, three of 3 s
+// for the pressure) and the Welch spectrum of the steady part.
+TEST(AnalyzeCommand, LongRunGivesTheStatisticsOfEveryWindow) {
+  const RunDir dir("long");
+  dir.write("case.toml", "coupling = \"decoupled\"\nend_time = 12\n");
+  dir.write("diagnostics.csv", diagnostics(12.0));
+  const Outcome o = analyze(dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("## The steady part, t = 2-12.0 s"), std::string::npos) << o.out;
+  const std::string csv = read_text(dir.path / "analysis_steady.csv");
+  EXPECT_EQ(steady_value(csv, "solids_fraction_45mm", "dominant_frequency", "n"), 5);
+  EXPECT_NEAR(steady_value(csv, "solids_fraction_45mm", "dominant_frequency", "mean"), 2.75,
+              0.0275);
+  EXPECT_EQ(steady_value(csv, "relative_pressure_45mm", "cycles", "n"), 3);
+  EXPECT_NEAR(steady_value(csv, "relative_pressure_45mm", "cycles", "mean"), 6.9, 0.1);
+  EXPECT_NEAR(steady_value(csv, "bed_height_p99", "welch_peak", "value"), 2.5, 0.025);
+  EXPECT_DOUBLE_EQ(steady_value(csv, "bubble_passages", "per_second", "mean"), 2.5);
+  EXPECT_NEAR(steady_value(csv, "bubble_chord", "window_mean", "mean"), 0.3 / 4, 1e-3);
+  EXPECT_NEAR(steady_value(csv, "gas_flux_emulsion", "window_mean", "mean"), 0.5, 1e-9);
+  EXPECT_NEAR(steady_value(csv, "circulation", "window_mean", "mean"), 0.3, 1e-9);
 }
 
 TEST(AnalyzeCommand, ShortRunsReportIncompleteAndMissingWindows) {
