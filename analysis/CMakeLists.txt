@@ -10,6 +10,7 @@ endforeach()
 configure_file(reference_data.hpp.in ${PROJECT_BINARY_DIR}/generated/analysis/reference_data.hpp @ONLY)
 
 add_library(bubblebed_analysis STATIC
+  accuracy_errors.cpp
   csv_table.cpp
   experiment.cpp
   report.cpp

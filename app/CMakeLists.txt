@@ -4,6 +4,8 @@ bubblebed_read_embedded(BUBBLEBED_DEFAULT_CASE ${PROJECT_SOURCE_DIR}/cases/vanwa
 configure_file(default_case.hpp.in ${PROJECT_BINARY_DIR}/generated/app/default_case.hpp @ONLY)
 
 add_library(bubblebed_cli STATIC
+  accuracy_ladder.cpp
+  accuracy_study.cpp
   analyze_command.cpp
   bench_command.cpp
   case_file.cpp
@@ -12,7 +14,9 @@ add_library(bubblebed_cli STATIC
   pack_command.cpp
   render_command.cpp
   run_command.cpp
+  run_series_file.cpp
   run_snapshot.cpp
+  run_statistics.cpp
   study_command.cpp
 )
 # generated headers ("app/default_case.hpp") from the build tree

@@ -17,6 +17,8 @@
 #include "app/render_command.hpp"
 #include "app/run_command.hpp"
 #include "app/run_snapshot.hpp"
+#include "app/accuracy_ladder.hpp"
+#include "app/accuracy_study.hpp"
 #include "app/study_command.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/run/packing.hpp"
@@ -115,6 +117,44 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       "--steps", fluidization_steps,
       "U:settle:average,... [m/s, s, s] (default: 0.2, 0.4, 0.5 m/s settled and averaged 0.05 s "
       "each; 0.6, 0.7, 0.8, 1.0, 1.2 m/s settled 0.2 s, averaged 0.8 s)");
+  auto* study_accuracy = study->add_subcommand(
+      "accuracy", "run time against error: the ladder of settings (cfd_dt, dem_dt, grid, "
+                  "kernel-sum interval, SIMPLER tolerance, convection, presets) from one state "
+                  "over short horizons, and optionally long runs against a reference's seed "
+                  "scatter; tables, CSV and Pareto plots in --study_dir");
+  add_case_options(*study_accuracy, c);
+  study_accuracy->fallthrough();
+  AccuracyStudyOptions accuracy;
+  study_accuracy->add_option("--study_dir", accuracy.study_dir, "output directory [path]")
+      ->capture_default_str();
+  study_accuracy->add_option("--start", accuracy.start,
+                             "checkpoint of a run of this case to start the short horizons "
+                             "from (default: STUDY_DIR/start.bbck, made from the packed bed)");
+  study_accuracy->add_option("--spin_up", accuracy.spin_up_s,
+                             "simulated time from the packed bed to the made start state [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  study_accuracy->add_option("--horizons", accuracy.horizons,
+                             "comma-separated times after the start state at which the short-"
+                             "horizon errors are measured [s]")
+      ->capture_default_str();
+  study_accuracy->add_option("--rows", accuracy.rows,
+                             "short-horizon rows, comma-separated, all, or \"\" for none: " +
+                                 names_of(kStudyRows))
+      ->capture_default_str();
+  study_accuracy->add_option("--statistics", accuracy.statistics,
+                             "rows of the long runs, comma-separated (default none; the "
+                             "reference is added)");
+  study_accuracy->add_option("--duration", accuracy.duration_s,
+                             "simulated time of each long run [s], > 2 (the steady part starts "
+                             "at 2 s)")
+      ->capture_default_str()
+      ->check(CLI::Range(2.5, 1e4));
+  study_accuracy->add_option("--seeds", accuracy.seeds, "pack seeds of the long runs")
+      ->capture_default_str();
+  study_accuracy->add_option("--reference", accuracy.reference,
+                             "the row the long runs are compared with")
+      ->capture_default_str();
   auto* show_case = app.add_subcommand(
       "case", "print the built-in default case file (TOML), or with --resolved the case "
               "resolved from a case file and options, every parameter included");
@@ -170,6 +210,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, bench_repeats, out, err);
     if (study_fluidization->parsed())
       return study_fluidization_command(c, fluidization_steps, out, err);
+    if (study_accuracy->parsed()) return study_accuracy_command(c, accuracy, out, err);
   } catch (const CaseError& e) {
     err << "error: " << e.what() << "\n";
     return 2;

@@ -38,6 +38,7 @@ add_library(bubblebed_solver STATIC
   run/run_driver.cpp
   run/stop_request.cpp
   run/simulation.cpp
+  run/state_snapshot.cpp
 )
 target_include_directories(bubblebed_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(bubblebed_solver PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)

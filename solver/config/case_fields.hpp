@@ -11,6 +11,7 @@
 
 #include "solver/config/case.hpp"
 #include "solver/coupling/coupling_scheme.hpp"
+#include "solver/coupling/kernel_precision.hpp"
 #include "solver/coupling/kernel_wall_correction.hpp"
 #include "solver/gas/convection_scheme.hpp"
 
@@ -69,6 +70,9 @@ void for_each_case_field(CaseT& c, Visit&& f) {
         names_of(kKernelWallCorrections) +
         " (none, the paper's: a cut kernel sees fewer neighbours; mirror: images of the "
         "particles across the walls)");
+  f("kernel_precision", c.kernel_precision,
+    "floating-point precision of the local-porosity kernel sum: " + names_of(kKernelPrecisions) +
+        " (float: about twice as fast, eps_i within about 1e-6)");
   f("end_time", c.end_time, "simulated time of bubblebed run [s], > 0");
   f("run_dir", c.run_dir, "output directory of bubblebed run [path]");
   f("diagnostics_interval", c.diagnostics_interval,

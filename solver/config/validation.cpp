@@ -6,6 +6,7 @@
 #include "solver/config/case_fields.hpp"
 #include "solver/config/derived.hpp"
 #include "solver/coupling/coupling_scheme.hpp"
+#include "solver/coupling/kernel_precision.hpp"
 #include "solver/coupling/kernel_wall_correction.hpp"
 #include "solver/gas/convection_scheme.hpp"
 
@@ -169,6 +170,7 @@ void Case::validate() const {
     out_of_range("gas_max_outer_iterations", gas_max_outer_iterations, ">= 1", "-");
   require_name(kCouplingSchemes, "coupling", coupling);
   require_name(kKernelWallCorrections, "kernel_wall_correction", kernel_wall_correction);
+  require_name(kKernelPrecisions, "kernel_precision", kernel_precision);
   require_positive("kernel_length", kernel_length, "d_p");
   // the kernel's support 3 l at least the contact distance 1.5 d_p (below
   // it the sum is a particle's own disc, not a porosity) and at most the

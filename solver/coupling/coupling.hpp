@@ -36,6 +36,7 @@
 
 #include "solver/coupling/coupling_scheme.hpp"
 #include "solver/coupling/grid_porosity.hpp"
+#include "solver/coupling/kernel_precision.hpp"
 #include "solver/coupling/kernel_wall_correction.hpp"
 #include "solver/coupling/local_porosity.hpp"
 #include "solver/dem/particles.hpp"
@@ -55,6 +56,7 @@ struct CouplingParameters {
   double lambda;             // -, eq (3)
   int local_porosity_interval = 1;  // CFD steps between kernel sums
   KernelWallCorrection kernel_wall_correction = KernelWallCorrection::mirror;  // the default [issue 11]
+  KernelPrecision kernel_precision = KernelPrecision::double_precision;        // [issue 12]
 };
 
 // Forces exchanged in the last step, N (x and y).

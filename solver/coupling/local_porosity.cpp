@@ -11,22 +11,36 @@ namespace bubblebed {
 namespace {
 
 // Sum over j in [j0, j1) of shape(|r_i - r_j| / l), also added to acc[j].
-// Compiled twice, for x86-64-v3 (AVX2, 4 doubles a vector) and the
-// baseline (SSE2), chosen at run time: -march=native stays an opt-in.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("arch=x86-64-v3", "default")))
-#endif
-double pair_row(double xi, double yi, const double* __restrict xs, const double* __restrict ys,
-                double* __restrict acc, int j0, int j1, double inv_l) {
-  double sum = 0.0;
+// T = double, or float (single_precision: 8 lanes a vector instead of 4).
+// Each is compiled twice, for x86-64-v3 (AVX2) and the baseline (SSE2),
+// chosen at run time: -march=native stays an opt-in.
+template <class T>
+[[gnu::always_inline]] inline T pair_row_of(T xi, T yi, const T* __restrict xs,
+                                            const T* __restrict ys, T* __restrict acc, int j0,
+                                            int j1, T inv_l) {
+  T sum = 0;
 #pragma omp simd reduction(+ : sum)
   for (int j = j0; j < j1; ++j) {
-    const double dx = xs[j] - xi, dy = ys[j] - yi;
-    const double w = quintic_shape(std::sqrt(dx * dx + dy * dy) * inv_l);
+    const T dx = xs[j] - xi, dy = ys[j] - yi;
+    const T w = quintic_shape(std::sqrt(dx * dx + dy * dy) * inv_l);
     acc[j] += w;
     sum += w;
   }
   return sum;
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define BUBBLEBED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define BUBBLEBED_CLONES
+#endif
+BUBBLEBED_CLONES double pair_row(double xi, double yi, const double* xs, const double* ys,
+                                 double* acc, int j0, int j1, double inv_l) {
+  return pair_row_of(xi, yi, xs, ys, acc, j0, j1, inv_l);
+}
+BUBBLEBED_CLONES float pair_row(float xi, float yi, const float* xs, const float* ys, float* acc,
+                                int j0, int j1, float inv_l) {
+  return pair_row_of(xi, yi, xs, ys, acc, j0, j1, inv_l);
 }
 
 }  // namespace
@@ -49,23 +63,24 @@ LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_res
   }
   inv_l_ = 1.0 / l;
   pair_factor_ = quintic_normalisation(l) * M_PI / 6.0 * p.diameter * p.diameter;
-  // room for the images of the particles near the walls (mirror_walls)
-  const std::size_t room = p.mirror_walls ? 2 * n_reserve : n_reserve;
-  for (auto* v : {&xs_, &ys_, &total_, &all_x_, &all_y_}) v->reserve(room);
-  solids_sum_.reserve(n_reserve);
-  for (auto& a : acc_) a.reserve(room);
-  cells_.reserve(room);
+  // the columns and rows within the support of a wall (mirror_walls)
+  wall_cols_ = std::min(static_cast<int>(std::ceil(support / cell_x_)), ncx_);
+  wall_rows_ = std::min(static_cast<int>(std::ceil(support / cell_y_)), ncy_);
+  for (auto* v : {&doubles_.xs, &doubles_.ys, &total_, &solids_sum_}) v->reserve(n_reserve);
+  for (auto* v : {&singles_.xs, &singles_.ys}) v->reserve(n_reserve);
+  for (auto& a : doubles_.acc) a.reserve(n_reserve);
+  for (auto& a : singles_.acc) a.reserve(n_reserve);
+  cells_.reserve(n_reserve);
 }
 
 // The particles in cell order (a counting sort, row by row: dem/cell_list.hpp).
 void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
   cells_.build(x, y, n);
   const int* order = cells_.items();
-  xs_.resize(n);
-  ys_.resize(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    xs_[k] = x[order[k]];
-    ys_[k] = y[order[k]];
+  if (params_.single_precision) {
+    fill_sorted(singles_, x, y, order, n);
+  } else {
+    fill_sorted(doubles_, x, y, order, n);
   }
   // strip s ends at the first row with at least (s+1) n / kStrips particles below
   int row = 0;
@@ -77,91 +92,110 @@ void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
   strip_row_[kStrips] = ncy_;
 }
 
-// The pairs whose first particle lies in the rows of one strip.
-void LocalPorosity::sum_strip(int strip) {
-  std::vector<double>& acc = acc_[strip];
-  const int row0 = strip_row_[strip], row1 = strip_row_[strip + 1];
+template <class T>
+void LocalPorosity::fill_sorted(SumArrays<T>& a, const double* x, const double* y,
+                                const int* order, std::size_t n) {
+  a.xs.resize(n);
+  a.ys.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    a.xs[k] = static_cast<T>(x[order[k]]);
+    a.ys[k] = static_cast<T>(y[order[k]]);
+  }
+}
+
+// The pairs of one strip: its particles i with the particles j after them
+// in cell order (its own row to the right, the rows above) within a region
+// of columns [c0, c1) and rows [0, r1), the position of i mapped by m: the
+// identity over the whole bed (each pair once, W_ij added to both sums),
+// or a reflection across a wall (mirror_walls): the image of j seen from i,
+// W(|r_i - M r_j|), equals W(|M r_i - r_j|), the image of i seen from j, so
+// each pair of particles near a wall adds one value to both sums, and a
+// particle's own image W(|r_i - M r_i|) adds to its own. Returns the
+// candidate pairs.
+template <class T>
+long LocalPorosity::sum_region(SumArrays<T>& a, int strip, const Region& g) {
+  std::vector<T>& acc = a.acc[strip];
+  const T* xs = a.xs.data();
+  const T* ys = a.ys.data();
+  const T inv_l = static_cast<T>(inv_l_);
   const int rows_above = static_cast<int>(reach_.size()) - 1;
-  // the particles this strip's pairs reach: its rows and the rows above
-  std::fill(acc.begin() + strip_begin(strip), acc.begin() + strip_end(strip), 0.0);
   long candidates = 0;
-  for (int cy = row0; cy < row1; ++cy) {
-    for (int cx = 0; cx < ncx_; ++cx) {
+  for (int cy = strip_row_[strip]; cy < std::min(strip_row_[strip + 1], g.r1); ++cy) {
+    for (int cx = g.c0; cx < g.c1; ++cx) {
       const int c = cx + ncx_ * cy;
       for (int i = cells_.start(c); i < cells_.start(c + 1); ++i) {
-        // own row: the rest of the own cell and the cells to the right
-        const int j_end = cells_.start(std::min(cx + reach_[0], ncx_ - 1) + ncx_ * cy + 1);
-        double sum = pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), i + 1, j_end,
-                              inv_l_);
+        const T mx = static_cast<T>(g.sx * xs[i] + g.ox), my = static_cast<T>(g.sy * ys[i] + g.oy);
+        T sum = 0;
+        if (g.image) {  // its own image
+          const T dx = mx - xs[i], dy = my - ys[i];
+          sum = quintic_shape(std::sqrt(dx * dx + dy * dy) * inv_l);
+        }
+        const int j_end = cells_.start(std::min(cx + reach_[0], g.c1 - 1) + ncx_ * cy + 1);
+        sum += pair_row(mx, my, xs, ys, acc.data(), i + 1, j_end, inv_l);
         candidates += j_end - i - 1;
-        // the rows above, each over the columns the support can reach
-        for (int m = 1; m <= rows_above && cy + m < ncy_; ++m) {
+        for (int m = 1; m <= rows_above && cy + m < g.r1; ++m) {
           const int r = cy + m;
-          const int j0 = cells_.start(std::max(cx - reach_[m], 0) + ncx_ * r);
-          const int j1 = cells_.start(std::min(cx + reach_[m], ncx_ - 1) + ncx_ * r + 1);
-          sum += pair_row(xs_[i], ys_[i], xs_.data(), ys_.data(), acc.data(), j0, j1, inv_l_);
+          const int j0 = cells_.start(std::max(cx - reach_[m], g.c0) + ncx_ * r);
+          const int j1 = cells_.start(std::min(cx + reach_[m], g.c1 - 1) + ncx_ * r + 1);
+          sum += pair_row(mx, my, xs, ys, acc.data(), j0, j1, inv_l);
           candidates += j1 - j0;
         }
         acc[i] += sum;
       }
     }
   }
+  return candidates;
+}
+
+// The bed, then (mirror_walls) both side walls and the distributor, and the
+// two corners where the image is reflected across both; the top is open.
+template <class T>
+void LocalPorosity::sum_strip(SumArrays<T>& a, int strip) {
+  std::fill(a.acc[strip].begin() + strip_begin(strip), a.acc[strip].begin() + strip_end(strip),
+            T(0));
+  long candidates = sum_region(a, strip, {0, ncx_, ncy_, 1.0, 0.0, 1.0, 0.0, false});
+  if (params_.mirror_walls) {
+    const double W = params_.width;
+    const int left = wall_cols_, right = ncx_ - wall_cols_, bottom = wall_rows_;
+    for (const Region& g : {Region{0, left, ncy_, -1.0, 0.0, 1.0, 0.0, true},
+                            Region{right, ncx_, ncy_, -1.0, 2.0 * W, 1.0, 0.0, true},
+                            Region{0, ncx_, bottom, 1.0, 0.0, -1.0, 0.0, true},
+                            Region{0, left, bottom, -1.0, 0.0, -1.0, 0.0, true},
+                            Region{right, ncx_, bottom, -1.0, 2.0 * W, -1.0, 0.0, true}})
+      candidates += sum_region(a, strip, g);
+  }
   strip_candidates_[strip] = candidates;
 }
 
-void LocalPorosity::add_images(const double* x, const double* y, std::size_t n) {
-  const double support = kQuinticSupport * params_.smoothing_length, W = params_.width;
-  all_x_.assign(x, x + n);
-  all_y_.assign(y, y + n);
-  for (std::size_t i = 0; i < n; ++i) {
-    // the images across the left and the right wall, the floor, and both
-    const bool left = x[i] < support, right = W - x[i] < support, bottom = y[i] < support;
-    const double mx = left ? -x[i] : 2.0 * W - x[i];
-    if (left || right) {
-      all_x_.push_back(mx);
-      all_y_.push_back(y[i]);
-    }
-    if (bottom) {
-      all_x_.push_back(x[i]);
-      all_y_.push_back(-y[i]);
-      if (left || right) {
-        all_x_.push_back(mx);
-        all_y_.push_back(-y[i]);
-      }
-    }
-  }
-}
-
 void LocalPorosity::prepare(const double* x, const double* y, std::size_t n) {
-  real_ = n;
-  std::size_t all = n;
-  if (params_.mirror_walls) {
-    add_images(x, y, n);
-    all = all_x_.size();
-    bin(all_x_.data(), all_y_.data(), all);
-  } else {
-    bin(x, y, n);
-  }
-  for (auto& a : acc_) a.resize(all);
+  bin(x, y, n);
+  for (auto& a : doubles_.acc) a.resize(params_.single_precision ? 0 : n);
+  for (auto& a : singles_.acc) a.resize(params_.single_precision ? n : 0);
   solids_sum_.resize(n);
   next_strip_.store(0);
 }
 
 void LocalPorosity::work() {
-  for (int s = next_strip_.fetch_add(1); s < kStrips; s = next_strip_.fetch_add(1)) sum_strip(s);
+  for (int s = next_strip_.fetch_add(1); s < kStrips; s = next_strip_.fetch_add(1)) {
+    if (params_.single_precision) {
+      sum_strip(singles_, s);
+    } else {
+      sum_strip(doubles_, s);
+    }
+  }
 }
 
 void LocalPorosity::finish(double* eps) {
   candidates_ = 0;
   for (long c : strip_candidates_) candidates_ += c;
   // the self term W(0) and eq (3) with the floor; the strips in a fixed order
-  const std::size_t all = xs_.size();  // the particles and their images
-  total_.assign(all, quintic_shape(0.0));
+  const std::size_t n = solids_sum_.size();
+  total_.assign(n, quintic_shape(0.0));
   for (int strip = 0; strip < kStrips; ++strip)
-    for (int k = strip_begin(strip); k < strip_end(strip); ++k) total_[k] += acc_[strip][k];
-  for (std::size_t k = 0; k < all; ++k) {
+    for (int k = strip_begin(strip); k < strip_end(strip); ++k)
+      total_[k] += params_.single_precision ? singles_.acc[strip][k] : doubles_.acc[strip][k];
+  for (std::size_t k = 0; k < n; ++k) {
     const int i = cells_.items()[k];
-    if (static_cast<std::size_t>(i) >= real_) continue;  // an image
     const double s = pair_factor_ * total_[k];
     solids_sum_[i] = s;
     eps[i] = std::max(1.0 - params_.lambda * s, params_.porosity_min);

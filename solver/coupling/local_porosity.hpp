@@ -49,8 +49,13 @@ struct LocalPorosityParameters {
   // reflected across it (and across both at a corner), and the images count
   // in the sums of the real particles: a kernel cut by a wall sees the bed
   // continued symmetrically beyond it instead of nothing. The top is open
-  // (no images).
+  // (no images). Summed as pairs of real particles near a wall, without
+  // placing the images (local_porosity.cpp).
   bool mirror_walls = false;
+  // Single precision [choice, an option; issue 12]: the pair sums in float
+  // (8 lanes a vector), the positions rounded to float (about 3e-8 m at
+  // 0.5 m), the strips' sums added in double: eps_i changes by about 1e-6.
+  bool single_precision = false;
 };
 
 class LocalPorosity {
@@ -75,9 +80,26 @@ class LocalPorosity {
 
  private:
   void bin(const double* x, const double* y, std::size_t n);
-  // The real particles and, with mirror_walls, their images after them.
-  void add_images(const double* x, const double* y, std::size_t n);
-  void sum_strip(int strip);
+  // The positions in cell order and the strips' sums, in double or float.
+  template <class T>
+  struct SumArrays {
+    std::vector<T> xs, ys;
+    std::vector<T> acc[kStrips];
+  };
+  // Columns [c0, c1) and rows [0, r1), i's position mapped x -> sx x + ox,
+  // y -> sy y + oy; image: a reflection (i's own image counts).
+  struct Region {
+    int c0, c1, r1;
+    double sx, ox, sy, oy;
+    bool image;
+  };
+  template <class T>
+  void fill_sorted(SumArrays<T>& a, const double* x, const double* y, const int* order,
+                   std::size_t n);
+  template <class T>
+  void sum_strip(SumArrays<T>& a, int strip);
+  template <class T>
+  long sum_region(SumArrays<T>& a, int strip, const Region& g);
   // Sorted indices a strip's pairs touch: its own rows and the rows above
   // within the support.
   int strip_begin(int strip) const { return cells_.start(ncx_ * strip_row_[strip]); }
@@ -94,10 +116,9 @@ class LocalPorosity {
   double inv_l_;               // 1/m
   double pair_factor_;         // alpha (pi/6) d^2: f_ij = pair_factor_ * shape(q)
   CellList cells_;                 // the particles in cell order
-  std::vector<double> xs_, ys_;    // positions in cell order
-  std::vector<double> all_x_, all_y_;  // the particles and their images (mirror_walls)
-  std::size_t real_ = 0;               // particles of the last prepare() (images after them)
-  std::vector<double> acc_[kStrips];  // per-strip sums of shape(q_ij), cell order
+  SumArrays<double> doubles_;
+  SumArrays<float> singles_;
+  int wall_cols_ = 0, wall_rows_ = 0;  // columns / rows within the support of a wall
   std::vector<double> solids_sum_;
   std::vector<double> total_;         // the strips' sums added, cell order
   int strip_row_[kStrips + 1] = {};   // strip s: rows strip_row_[s] .. strip_row_[s+1]-1

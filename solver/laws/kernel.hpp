@@ -26,12 +26,14 @@ inline double quintic_normalisation(double smoothing_length) {
   return 7.0 / (478.0 * M_PI * smoothing_length * smoothing_length);
 }
 
-// The bracket of eq (2) as a function of q, without alpha.
-inline double quintic_shape(double q) {
-  const double t3 = std::max(3.0 - q, 0.0), t2 = std::max(2.0 - q, 0.0),
-               t1 = std::max(1.0 - q, 0.0);
-  const double t3_2 = t3 * t3, t2_2 = t2 * t2, t1_2 = t1 * t1;
-  return t3_2 * t3_2 * t3 - 6.0 * t2_2 * t2_2 * t2 + 15.0 * t1_2 * t1_2 * t1;
+// The bracket of eq (2) as a function of q, without alpha (T: double, or
+// float for the single-precision kernel sum).
+template <class T>
+inline T quintic_shape(T q) {
+  const T t3 = std::max(T(3) - q, T(0)), t2 = std::max(T(2) - q, T(0)),
+          t1 = std::max(T(1) - q, T(0));
+  const T t3_2 = t3 * t3, t2_2 = t2 * t2, t1_2 = t1 * t1;
+  return t3_2 * t3_2 * t3 - T(6) * t2_2 * t2_2 * t2 + T(15) * t1_2 * t1_2 * t1;
 }
 
 // W(r, l) of eq (2), 1/m^2.

@@ -42,6 +42,7 @@ CouplingParameters coupling_parameters(const Case& c) {
   p.local_porosity_interval = c.local_porosity_interval;
   p.kernel_wall_correction =
       from_name(kKernelWallCorrections, "kernel_wall_correction", c.kernel_wall_correction);
+  p.kernel_precision = from_name(kKernelPrecisions, "kernel_precision", c.kernel_precision);
   return p;
 }
 

@@ -78,6 +78,10 @@ class Simulation {
     gas_.set_inlet_velocity(velocity);
   }
 
+  // Move particle k by dx [m] in x (the accuracy study's chaos floor: the
+  // same run from a state perturbed far below any discretisation error).
+  void perturb_position(std::size_t k, double dx) { particles_.x.at(k) += dx; }
+
   // Checkpoint file of the whole state (atomic), and back. load() throws
   // std::runtime_error on a checkpoint of another case or grid.
   void save(const std::string& path) const;

@@ -129,3 +129,85 @@ TEST(LocalPorosity, MirrorImagesGiveTheBulkValueAtTheWalls) {
               "without images; worst deviation with images %.1e\n",
               expected, wall, corner, worst);
 }
+
+// Mirror walls against the images placed explicitly: every particle's
+// reflections across the left wall, the right wall, the floor and both
+// corners, summed by brute force over all particles and images. Random
+// particles fill the whole width and a layer at the floor, so that every
+// wall region and both corners hold pairs; one and two threads.
+TEST(LocalPorosity, MirrorWallsEqualTheBruteForceSumWithExplicitImages) {
+  const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> ux(0.0, W), uy(0.0, 0.06);
+  std::vector<double> x(2000), y(2000);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = ux(rng);
+    y[i] = uy(rng);
+  }
+  LocalPorosityParameters p{W, H, d, l, 1.12, 1e-9};
+  p.mirror_walls = true;
+  LocalPorosity lp(p, x.size());
+  std::vector<double> eps1(x.size()), eps2(x.size());
+  omp_set_num_threads(1);
+  lp.compute(x.data(), y.data(), x.size(), eps1.data());
+  const std::vector<double> sum1 = lp.solids_sum();
+  omp_set_num_threads(2);
+  lp.compute(x.data(), y.data(), x.size(), eps2.data());
+  const double f = M_PI / 6.0 * d * d;
+  double worst = 0.0, most_images = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double s = 0.0, images = 0.0;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      s += kernel_by_pieces(std::hypot(x[i] - x[j], y[i] - y[j]), l) * f;
+      for (const double mx : {x[j], -x[j], 2.0 * W - x[j]})
+        for (const double my : {y[j], -y[j]})
+          if (mx != x[j] || my != y[j])
+            images += kernel_by_pieces(std::hypot(x[i] - mx, y[i] - my), l) * f;
+    }
+    worst = std::max(worst, std::abs(lp.solids_sum()[i] - s - images));
+    most_images = std::max(most_images, images);
+    ASSERT_EQ(sum1[i], lp.solids_sum()[i]) << "particle " << i;
+    ASSERT_EQ(eps1[i], eps2[i]) << "particle " << i;
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(most_images, 0.2);  // the images matter: a wall particle gains a large share
+  std::printf("  2000 random particles, mirror walls: worst deviation %.1e, largest image "
+              "share %.3f\n", worst, most_images);
+}
+
+// Single precision (kernel_precision = float) against the double sum of the
+// same particles: float rounds the positions to about 3e-9 m at 0.06 m and
+// each pair term to 6e-8 of itself: eps_i = 1 - lambda sum of about 90
+// terms of at most 0.08 each, whose rounding adds up to about 5e-7 in the
+// worst case (90 x 0.08 x 6e-8 x 1.12), and the rounded positions move
+// q = r / l by 1e-6 at most; so eps_i moves by less than 2e-6. One and two
+// threads agree bit for bit.
+TEST(LocalPorosity, SinglePrecisionIsWithin2e6OfDoubleAndThreadCountIndependent) {
+  const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> ux(0.0, W), uy(0.0, 0.06);
+  std::vector<double> x(3000), y(3000);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = ux(rng);
+    y[i] = uy(rng);
+  }
+  LocalPorosityParameters p{W, H, d, l, 1.12, 1e-9};
+  p.mirror_walls = true;
+  LocalPorosity exact(p, x.size());
+  p.single_precision = true;
+  LocalPorosity single(p, x.size());
+  std::vector<double> eps(x.size()), eps1(x.size()), eps2(x.size());
+  exact.compute(x.data(), y.data(), x.size(), eps.data());
+  omp_set_num_threads(1);
+  single.compute(x.data(), y.data(), x.size(), eps1.data());
+  omp_set_num_threads(2);
+  single.compute(x.data(), y.data(), x.size(), eps2.data());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, std::abs(eps1[i] - eps[i]));
+    ASSERT_EQ(eps1[i], eps2[i]) << "particle " << i;
+  }
+  EXPECT_LT(worst, 2e-6);
+  EXPECT_GT(worst, 0.0);  // it is the float path
+  std::printf("  3000 random particles: float against double, worst |d eps| = %.1e\n", worst);
+}
