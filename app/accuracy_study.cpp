@@ -219,14 +219,34 @@ void write_orders(const fs::path& dir, const Errors& errors, const std::vector<d
   out << md.str() << "\n";
 }
 
-// Error against wall time, one series of markers per knob, log error axis.
+// The knobs as the Pareto plots group them (seven colours); the chaos
+// floor is not a setting and is left out.
+const std::pair<const char*, const char*> kPlotGroups[] = {
+    {"cfd_dt", "gas step cfd_dt"},
+    {"dem_dt", "DEM step dem_dt"},
+    {"grid", "grid"},
+    {"local_porosity_interval", "kernel-sum interval"},
+    {"gas_mass_tolerance", "SIMPLER tolerance"},
+    {"gas_convection", "van Leer; float kernel"},
+    {"kernel_precision", "van Leer; float kernel"},
+    {"default", "default, combined, presets"},
+    {"combined", "default, combined, presets"},
+    {"preset", "default, combined, presets"},
+};
+
+// Error against wall time, one series of markers per group of knobs.
 void plot_pareto(const fs::path& file, const std::string& title, const std::string& y_label,
-                 const std::vector<std::pair<const Row*, std::pair<double, double>>>& points) {
+                 const std::vector<std::pair<const Row*, std::pair<double, double>>>& points,
+                 bool log_y) {
   std::map<std::string, render::Series> by_knob;
   for (const auto& [row, xy] : points) {
     if (!(xy.second > 0.0) || !std::isfinite(xy.second) || !std::isfinite(xy.first)) continue;
-    render::Series& s = by_knob[row->value.knob];
-    s.name = row->value.knob;
+    const char* group = nullptr;
+    for (const auto& [knob, name] : kPlotGroups)
+      if (std::string(knob) == row->value.knob) group = name;
+    if (!group) continue;
+    render::Series& s = by_knob[group];
+    s.name = group;
     s.style = render::LineStyle::markers;
     s.x.push_back(xy.first);
     s.y.push_back(xy.second);
@@ -234,8 +254,18 @@ void plot_pareto(const fs::path& file, const std::string& title, const std::stri
   std::vector<render::Series> series;
   for (auto& [knob, s] : by_knob) series.push_back(s);
   if (series.empty()) return;
-  render::plot_lines(file.string(), title, "wall time per simulated second [s]", y_label, series,
-                     1000, 600, true);
+  if (!log_y) {  // the ratio 1: the reference's own seed scatter
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& s : series)
+      for (double x : s.x) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    series.push_back({"the reference's seed scatter", {lo, hi}, {1.0, 1.0},
+                      render::LineStyle::dashed});
+  }
+  render::plot_scatter(file.string(), title, "wall time per simulated second [s]", y_label, series,
+                       log_y);
 }
 
 int short_horizon_study(const Case& c, const AccuracyStudyOptions& o, std::ostream& out,
@@ -256,12 +286,13 @@ int short_horizon_study(const Case& c, const AccuracyStudyOptions& o, std::ostre
   std::vector<std::pair<const Row*, std::pair<double, double>>> points;
   for (const auto& r : results) {
     const auto& e = errors.at(r.row->name);
-    if (!e.empty()) points.push_back({r.row, {r.wall_per_s, e.back().position_dp}});
+    if (!e.empty()) points.push_back({r.row, {r.wall_per_s, e.front().position_dp}});
   }
+  // the shortest horizon: the later ones grow towards the chaos floor's
   plot_pareto(dir / "short_horizon_pareto.png",
-              "short horizon: particle positions after " + format("%g", 1e3 * horizons.back()) +
-                  " ms against the finest of each knob",
-              "position RMS difference [d_p]", points);
+              "particle positions " + format("%g", 1e3 * horizons.front()) +
+                  " ms after one state, against the finest of each knob",
+              "position RMS difference [d_p]", points, true);
   return 0;
 }
 
@@ -464,7 +495,7 @@ int statistics_study(const Case& c, const AccuracyStudyOptions& o, std::ostream&
     if (r.row != ref) points.push_back({r.row, {r.wall_per_s, r.worst_ratio}});
   plot_pareto(fs::path(o.study_dir) / "statistics_pareto.png",
               "long runs: the largest error over the reference's seed scatter",
-              "largest error / seed scatter [-]", points);
+              "largest error / seed scatter [-]", points, false);
   return 0;
 }
 

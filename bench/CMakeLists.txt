@@ -10,5 +10,7 @@ set_target_properties(bench_render PROPERTIES ENABLE_EXPORTS ON)
 add_executable(bench_coupling bench_coupling.cpp)
 target_link_libraries(bench_coupling PRIVATE bubblebed_solver)
 #   bench_run: the solver alone (no diagnostics, no output), wall time per simulated second
+#   (case options parsed as the app parses them: bubblebed_cli)
 add_executable(bench_run bench_run.cpp)
-target_link_libraries(bench_run PRIVATE bubblebed_solver)
+target_link_libraries(bench_run PRIVATE bubblebed_glx_shim bubblebed_cli)
+set_target_properties(bench_run PROPERTIES ENABLE_EXPORTS ON)

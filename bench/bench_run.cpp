@@ -1,14 +1,23 @@
 // The solver alone: the run loop (run/run_driver.hpp) of the default case
 // from the settled bed (its pack file, argument 1), no diagnostics and no
 // output, for argument 2 simulated seconds (default 0.2), after 0.02 s of
-// warm-up; argument 3 the coupling scheme. Prints the wall time per
+// warm-up; then the coupling scheme (argument 3, as before) or any case
+// options (--cfd_dt 2e-4 --kernel_precision float ...). The particles come
+// from the file, the gas starts from rest. Prints the wall time per
 // simulated second and its split; compare with `bubblebed run`
 // (summary.txt) to see what diagnostics and output cost.
+#include <omp.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+#include <CLI/CLI.hpp>
+#include <vector>
+
+#include "app/case_options.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/module_parameters.hpp"
 #include "solver/run/run_driver.hpp"
@@ -33,7 +42,25 @@ int main(int argc, char** argv) {
   Case c;
   if (argc > 1) c.pack_file = argv[1];
   const double seconds = argc > 2 ? std::atof(argv[2]) : 0.2;
-  if (argc > 3) c.coupling = argv[3];
+  if (argc > 3 && argv[3][0] != '-') {
+    c.coupling = argv[3];
+  } else if (argc > 3) {
+    CLI::App app;
+    add_case_options(app, c);
+    std::vector<std::string> args(argv + 3, argv + argc);
+    std::reverse(args.begin(), args.end());  // CLI11 takes them reversed
+    try {
+      app.parse(args);
+      c.validate();
+    } catch (const CLI::ParseError& e) {
+      std::printf("error: %s\n", e.what());
+      return 2;
+    } catch (const CaseError& e) {
+      std::printf("error: %s\n", e.what());
+      return 2;
+    }
+    if (c.threads > 0) omp_set_num_threads(c.threads);
+  }
   if (!std::filesystem::exists(c.pack_file)) {
     std::printf("no pack file %s: run `bubblebed pack` first\n", c.pack_file.c_str());
     return 1;

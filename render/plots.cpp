@@ -80,13 +80,17 @@ void style_axis(vtkAxis* axis, const std::string& title) {
 // A logarithmic axis drawn by hand (vtkAxis::SetLogScale misplaces the
 // lines in VTK 9.1): the data are log10(y), the ticks sit at 1, 2, 5 times
 // the powers of ten in the range and are labelled with the values.
-void log_ticks(vtkAxis* axis, const std::vector<Series>& series) {
+// pad: the range widened by this fraction of its span at either end.
+void log_ticks(vtkAxis* axis, const std::vector<Series>& series, double pad = 0.0) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Series& s : series)
     for (double y : s.y) {
       lo = std::min(lo, std::log10(y));
       hi = std::max(hi, std::log10(y));
     }
+  const double span = std::max(hi - lo, 0.3);
+  lo -= pad * span;
+  hi += pad * span;
   vtkNew<vtkDoubleArray> positions;
   vtkNew<vtkStringArray> labels;
   for (int decade = static_cast<int>(std::floor(lo)); decade <= std::ceil(hi); ++decade)
@@ -117,9 +121,27 @@ void check(const std::vector<Series>& series, bool log_y) {
 
 }  // namespace
 
-void plot_lines(const std::string& path, const std::string& title, const std::string& x_label,
+// The linear range of the points widened by `pad` of its span at either end.
+// from_zero: the range starts at 0 (values >= 0, e.g. errors).
+void padded_range(vtkAxis* axis, const std::vector<Series>& series, bool x, double pad,
+                  bool from_zero = false) {
+  double lo = from_zero ? 0.0 : std::numeric_limits<double>::infinity(), hi = -lo;
+  if (from_zero) hi = 0.0;
+  for (const Series& s : series)
+    for (double v : x ? s.x : s.y) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  const double span = std::max(hi - lo, 1e-12 + 1e-6 * std::abs(hi));
+  axis->SetBehavior(vtkAxis::FIXED);
+  axis->SetRange(from_zero ? 0.0 : lo - pad * span, hi + pad * span);
+}
+
+// One chart to a PNG; scatter: the axes padded around the points and the
+// legend in the lower left corner (cost against error: the empty corner).
+void draw_chart(const std::string& path, const std::string& title, const std::string& x_label,
                 const std::string& y_label, const std::vector<Series>& series, int width,
-                int height, bool log_y) {
+                int height, bool log_y, bool scatter) {
   check(series, log_y);
   OffscreenWindow window(width, height);
   vtkNew<vtkChartXY> chart;
@@ -127,12 +149,21 @@ void plot_lines(const std::string& path, const std::string& title, const std::st
   style_text(chart->GetTitleProperties(), 24);
   style_axis(chart->GetAxis(vtkAxis::BOTTOM), x_label);
   style_axis(chart->GetAxis(vtkAxis::LEFT), y_label);
-  if (log_y) log_ticks(chart->GetAxis(vtkAxis::LEFT), series);
+  const double pad = scatter ? 0.06 : 0.0;
+  if (log_y) log_ticks(chart->GetAxis(vtkAxis::LEFT), series, pad);
+  if (scatter) {
+    padded_range(chart->GetAxis(vtkAxis::BOTTOM), series, true, pad);
+    if (!log_y) padded_range(chart->GetAxis(vtkAxis::LEFT), series, false, pad, true);
+  }
   for (std::size_t i = 0; i < series.size(); ++i)
     add_series(chart, series[i], static_cast<int>(i), log_y);
   chart->SetShowLegend(true);
   style_text(chart->GetLegend()->GetLabelProperties(), 18);
   chart->GetLegend()->SetInline(true);
+  if (scatter && log_y) {  // linear y from 0: the legend stays in the upper right corner
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::BOTTOM);
+  }
 
   vtkNew<vtkContextActor> actor;
   actor->GetScene()->AddItem(chart);
@@ -144,6 +175,18 @@ void plot_lines(const std::string& path, const std::string& title, const std::st
   std::vector<std::uint8_t> rgb;
   window.read_rgb(rgb);
   write_png(path, rgb, width, height, 6);
+}
+
+void plot_lines(const std::string& path, const std::string& title, const std::string& x_label,
+                const std::string& y_label, const std::vector<Series>& series, int width,
+                int height, bool log_y) {
+  draw_chart(path, title, x_label, y_label, series, width, height, log_y, false);
+}
+
+void plot_scatter(const std::string& path, const std::string& title, const std::string& x_label,
+                  const std::string& y_label, const std::vector<Series>& series, bool log_y,
+                  int width, int height) {
+  draw_chart(path, title, x_label, y_label, series, width, height, log_y, true);
 }
 
 void plot_spectrum(const std::string& path, const std::string& title,

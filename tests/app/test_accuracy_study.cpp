@@ -13,7 +13,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include "app/accuracy_ladder.hpp"
+#include "app/case_file.hpp"
 #include "app/cli.hpp"
+#include "solver/config/case_fields.hpp"
 
 using namespace bubblebed;
 namespace fs = std::filesystem;
@@ -125,4 +128,19 @@ TEST(AccuracyStudy, StatisticsOfLongRunsAgainstTheReferencesSeedScatter) {
     EXPECT_TRUE(std::isfinite(t.at(f + "_error")[1])) << f;
   }
   fs::remove_all("accuracy_stats");
+}
+
+// The presets are case files (cases/fast.toml, cases/fine.toml): each is the
+// default case with the settings of the study's row of the same meaning
+// ("fast", "reference") and nothing else.
+TEST(AccuracyStudy, PresetFilesAreTheStudysRows) {
+  const std::string dir = std::string(BUBBLEBED_SOURCE_DIR) + "/cases/";
+  for (const auto& [file, row] : {std::pair<std::string, std::string>{"fast.toml", "fast"},
+                                  {"fine.toml", "reference"}}) {
+    const Case preset = read_case_file(dir + file);
+    preset.validate();
+    const Case from_row = row_case(Case{}, find_name(kStudyRows, row)->value);
+    EXPECT_EQ(to_toml(preset), to_toml(from_row)) << file;
+    EXPECT_NE(to_toml(preset), to_toml(Case{})) << file;
+  }
 }
