@@ -5,6 +5,7 @@ configure_file(default_case.hpp.in ${PROJECT_BINARY_DIR}/generated/app/default_c
 
 add_library(bubblebed_cli STATIC
   accuracy_ladder.cpp
+  accuracy_statistics.cpp
   accuracy_study.cpp
   analyze_command.cpp
   bench_command.cpp
@@ -17,6 +18,7 @@ add_library(bubblebed_cli STATIC
   run_series_file.cpp
   run_snapshot.cpp
   run_statistics.cpp
+  study_output.cpp
   study_command.cpp
 )
 # generated headers ("app/default_case.hpp") from the build tree
