@@ -15,6 +15,23 @@
 using namespace bubblebed;
 using test::kernel_by_pieces;
 
+namespace {
+
+// n particles uniformly at random over [0, width] x [0, height] (seeded).
+void random_bed(std::size_t n, unsigned seed, double width, double height,
+                std::vector<double>& x, std::vector<double>& y) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(0.0, width), uy(0.0, height);
+  x.resize(n);
+  y.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = ux(rng);
+    y[i] = uy(rng);
+  }
+}
+
+}  // namespace
+
 TEST(LocalPorosity, LoneParticleSeesItsOwnKernelTerm) {
   // MODEL.md section 3: eps = 1 - lambda 66 alpha (pi/6) d^2 = 0.971
   const double d = 1.545e-3;
@@ -63,13 +80,8 @@ TEST(LocalPorosity, HexagonalLatticeEqualsTheLatticeSum) {
 
 TEST(LocalPorosity, EqualsBruteForcePairSumAndIsThreadCountIndependent) {
   const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5;
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> ux(0.0, W), uy(0.0, 0.15);
-  std::vector<double> x(3000), y(3000);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = ux(rng);
-    y[i] = uy(rng);
-  }
+  std::vector<double> x, y;
+  random_bed(3000, 7, W, 0.15, x, y);
   LocalPorosity lp({W, H, d, l, 1.12, 0.0 + 1e-9});
   std::vector<double> eps1(x.size()), eps2(x.size());
   omp_set_num_threads(1);
@@ -137,13 +149,8 @@ TEST(LocalPorosity, MirrorImagesGiveTheBulkValueAtTheWalls) {
 // wall region and both corners hold pairs; one and two threads.
 TEST(LocalPorosity, MirrorWallsEqualTheBruteForceSumWithExplicitImages) {
   const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> ux(0.0, W), uy(0.0, 0.06);
-  std::vector<double> x(2000), y(2000);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = ux(rng);
-    y[i] = uy(rng);
-  }
+  std::vector<double> x, y;
+  random_bed(2000, 11, W, 0.06, x, y);
   LocalPorosityParameters p{W, H, d, l, 1.12, 1e-9};
   p.mirror_walls = true;
   LocalPorosity lp(p, x.size());
@@ -184,13 +191,8 @@ TEST(LocalPorosity, MirrorWallsEqualTheBruteForceSumWithExplicitImages) {
 // threads agree bit for bit.
 TEST(LocalPorosity, SinglePrecisionIsWithin2e6OfDoubleAndThreadCountIndependent) {
   const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5;
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> ux(0.0, W), uy(0.0, 0.06);
-  std::vector<double> x(3000), y(3000);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    x[i] = ux(rng);
-    y[i] = uy(rng);
-  }
+  std::vector<double> x, y;
+  random_bed(3000, 5, W, 0.06, x, y);
   LocalPorosityParameters p{W, H, d, l, 1.12, 1e-9};
   p.mirror_walls = true;
   LocalPorosity exact(p, x.size());
