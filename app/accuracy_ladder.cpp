@@ -12,8 +12,8 @@ namespace bubblebed {
 // (each from the state's particles with the gas at rest: a checkpoint's gas
 // is on its own grid); the kernel-sum interval; the SIMPLER tolerance; the
 // convection scheme; the chaos floor; the presets.
-const Named<StudyRow> kStudyRows[25] = {
-    {"reference", {"cfd_dt", "--cfd_dt 2.5e-5 --dem_dt 1.25e-5", "reference", 2.5e-5, false, false}},
+const Named<StudyRow> kStudyRows[26] = {
+    {"reference", {"cfd_dt", "--cfd_dt 2.5e-5 --dem_dt 1.25e-5 --kernel_precision double", "reference", 2.5e-5, false, false}},
     {"cfd_dt_5e-5", {"cfd_dt", "--dem_dt 1.25e-5", "reference", 5e-5, false, false}},
     {"cfd_dt_1e-4", {"cfd_dt", "--cfd_dt 1e-4 --dem_dt 1.25e-5", "reference", 1e-4, false, false}},
     {"cfd_dt_2e-4", {"cfd_dt", "--cfd_dt 2e-4 --dem_dt 1.25e-5", "reference", 2e-4, false, false}},
@@ -31,20 +31,21 @@ const Named<StudyRow> kStudyRows[25] = {
     {"tolerance_1e-6", {"gas_mass_tolerance", "--gas_mass_tolerance 1e-6", "tolerance_1e-6", 1e-6, false, false}},
     {"tolerance_1e-5", {"gas_mass_tolerance", "", "tolerance_1e-6", 1e-5, false, false}},
     {"tolerance_1e-4", {"gas_mass_tolerance", "--gas_mass_tolerance 1e-4", "tolerance_1e-6", 1e-4, false, false}},
+    {"tolerance_1e-3", {"gas_mass_tolerance", "--gas_mass_tolerance 1e-3", "tolerance_1e-6", 1e-3, false, false}},
     {"van_leer", {"gas_convection", "--gas_convection van_leer", "default", 0.0, false, false}},
-    {"kernel_float", {"kernel_precision", "--kernel_precision float", "default", 0.0, false, false}},
+    {"kernel_double", {"kernel_precision", "--kernel_precision double", "default", 0.0, false, false}},
     {"perturbed", {"chaos floor", "", "default", 0.0, false, true}},
     {"cfd_dt_1e-4_dem_2e-5", {"combined", "--cfd_dt 1e-4", "reference", 0.0, false, false}},
     {"cfd_dt_2e-4_dem_2e-5", {"combined", "--cfd_dt 2e-4", "reference", 0.0, false, false}},
-    {"fast", {"preset", "--cfd_dt 2e-4 --local_porosity_interval 2 --kernel_precision float", "reference", 0.0, false, false}},
-    {"fastest", {"preset", "--cfd_dt 2e-4 --local_porosity_interval 4 --gas_mass_tolerance 1e-4 --kernel_precision float", "reference", 0.0, false, false}},
+    {"fast", {"preset", "--cfd_dt 2e-4 --local_porosity_interval 2", "reference", 0.0, false, false}},
+    {"fastest", {"preset", "--cfd_dt 2e-4 --local_porosity_interval 2 --gas_mass_tolerance 1e-3", "reference", 0.0, false, false}},
 };
 
-const OrderPair kOrderPairs[7] = {
+const OrderPair kOrderPairs[8] = {
     {"cfd_dt_2e-4", "cfd_dt_1e-4"},       {"cfd_dt_1e-4", "cfd_dt_5e-5"},
     {"dem_dt_1.25e-5", "dem_dt_6.25e-6"}, {"grid_15x81", "grid_20x108"},
     {"lp_interval_8", "lp_interval_4"},   {"lp_interval_4", "lp_interval_2"},
-    {"tolerance_1e-4", "tolerance_1e-5"},
+    {"tolerance_1e-4", "tolerance_1e-5"}, {"tolerance_1e-3", "tolerance_1e-4"},
 };
 
 std::vector<const Named<StudyRow>*> study_rows(const std::string& option,

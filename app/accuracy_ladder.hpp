@@ -21,7 +21,7 @@ struct StudyRow {
   bool perturbed;          // one particle moved by 1e-9 d_p: the chaos floor
 };
 
-extern const Named<StudyRow> kStudyRows[25];
+extern const Named<StudyRow> kStudyRows[26];
 
 // The rows called in a comma-separated list ("all": every row); throws
 // UnknownNameError naming `option` and listing the rows.
@@ -37,6 +37,6 @@ struct OrderPair {
   const char* coarse;
   const char* fine;
 };
-extern const OrderPair kOrderPairs[7];
+extern const OrderPair kOrderPairs[8];
 
 }  // namespace bubblebed

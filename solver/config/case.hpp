@@ -65,7 +65,7 @@ struct Case {
   double kernel_lambda = 1.12;     // -, multiplier lambda
   double porosity_min = 0.475;     // -, floor eps_min (the paper's eps_mf)
   int local_porosity_interval = 1; // CFD steps between kernel sums
-  std::string kernel_precision = "double";  // double or float (the kernel sum) [choice, issue 12]
+  std::string kernel_precision = "float";  // float or double (the kernel sum) [choice, issue 12: float costs 6e-10 d_p]
   std::string kernel_wall_correction = "mirror";  // mirror (images across the walls) or none (a cut kernel) [choice, issue 11]
 
   // The run (bubblebed run).

@@ -72,7 +72,8 @@ void for_each_case_field(CaseT& c, Visit&& f) {
         "particles across the walls)");
   f("kernel_precision", c.kernel_precision,
     "floating-point precision of the local-porosity kernel sum: " + names_of(kKernelPrecisions) +
-        " (float: about twice as fast, eps_i within about 1e-6)");
+        " (float, the default: twice as fast as double, eps_i within about 1e-6; 6e-10 d_p "
+        "after 2 ms, the README's accuracy study)");
   f("end_time", c.end_time, "simulated time of bubblebed run [s], > 0");
   f("run_dir", c.run_dir, "output directory of bubblebed run [path]");
   f("diagnostics_interval", c.diagnostics_interval,

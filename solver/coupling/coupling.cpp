@@ -76,13 +76,16 @@ void Coupling::update_particle_forces(Particles& p, const GasSolver& gas, long s
   else
     coupled_drag(p, gas);
   // eq (12): drag and -V grad p, held over the DEM substeps
-  exchange_.particle_drag_x = exchange_.particle_drag_y = 0.0;
+  // (the sums in locals: in the members, every store waited for the last)
+  double drag_x = 0.0, drag_y = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     p.fx_ext[i] = p.drag_x[i] - volume_ * dpdx_[i];
     p.fy_ext[i] = p.drag_y[i] - volume_ * dpdy_[i];
-    exchange_.particle_drag_x += p.drag_x[i];
-    exchange_.particle_drag_y += p.drag_y[i];
+    drag_x += p.drag_x[i];
+    drag_y += p.drag_y[i];
   }
+  exchange_.particle_drag_x = drag_x;
+  exchange_.particle_drag_y = drag_y;
   exchange_.gas_source_x = gas_source_x(gas.u());
   exchange_.gas_source_y = gas_source_y(gas.v());
 }

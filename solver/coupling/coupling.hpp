@@ -56,7 +56,7 @@ struct CouplingParameters {
   double lambda;             // -, eq (3)
   int local_porosity_interval = 1;  // CFD steps between kernel sums
   KernelWallCorrection kernel_wall_correction = KernelWallCorrection::mirror;  // the default [issue 11]
-  KernelPrecision kernel_precision = KernelPrecision::double_precision;        // [issue 12]
+  KernelPrecision kernel_precision = KernelPrecision::single_precision;        // [issue 12]
 };
 
 // Forces exchanged in the last step, N (x and y).

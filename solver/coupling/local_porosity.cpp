@@ -13,19 +13,29 @@ namespace {
 // Sum over j in [j0, j1) of shape(|r_i - r_j| / l), also added to acc[j].
 // T = double, or float (single_precision: 8 lanes a vector instead of 4).
 // Each is compiled twice, for x86-64-v3 (AVX2) and the baseline (SSE2),
-// chosen at run time: -march=native stays an opt-in.
+// chosen at run time: -march=native stays an opt-in. The range is covered
+// by whole vectors, the lanes past j1 masked to 0 (they read and
+// write the arrays' padding or later particles, adding 0): no scalar
+// remainder loop, which took a third of the time of the short ranges.
 template <class T>
 [[gnu::always_inline]] inline T pair_row_of(T xi, T yi, const T* __restrict xs,
                                             const T* __restrict ys, T* __restrict acc, int j0,
                                             int j1, T inv_l) {
-  T sum = 0;
-#pragma omp simd reduction(+ : sum)
-  for (int j = j0; j < j1; ++j) {
-    const T dx = xs[j] - xi, dy = ys[j] - yi;
-    const T w = quintic_shape(std::sqrt(dx * dx + dy * dy) * inv_l);
-    acc[j] += w;
-    sum += w;
+  constexpr int L = LocalPorosity::kLanes;
+  T lanes[L] = {};
+  for (int b = j0; b < j1; b += L) {
+    const int valid = j1 - b;
+#pragma omp simd simdlen(L)
+    for (int k = 0; k < L; ++k) {
+      const T dx = xs[b + k] - xi, dy = ys[b + k] - yi;
+      const T shape = quintic_shape(std::sqrt(dx * dx + dy * dy) * inv_l);
+      const T w = k < valid ? shape : T(0);
+      acc[b + k] += w;
+      lanes[k] += w;
+    }
   }
+  T sum = 0;
+  for (int k = 0; k < L; ++k) sum += lanes[k];
   return sum;
 }
 
@@ -66,10 +76,11 @@ LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_res
   // the columns and rows within the support of a wall (mirror_walls)
   wall_cols_ = std::min(static_cast<int>(std::ceil(support / cell_x_)), ncx_);
   wall_rows_ = std::min(static_cast<int>(std::ceil(support / cell_y_)), ncy_);
-  for (auto* v : {&doubles_.xs, &doubles_.ys, &total_, &solids_sum_}) v->reserve(n_reserve);
-  for (auto* v : {&singles_.xs, &singles_.ys}) v->reserve(n_reserve);
-  for (auto& a : doubles_.acc) a.reserve(n_reserve);
-  for (auto& a : singles_.acc) a.reserve(n_reserve);
+  for (auto* v : {&total_, &solids_sum_}) v->reserve(n_reserve);
+  for (auto* v : {&doubles_.xs, &doubles_.ys}) v->reserve(n_reserve + kLanes);
+  for (auto* v : {&singles_.xs, &singles_.ys}) v->reserve(n_reserve + kLanes);
+  for (auto& a : doubles_.acc) a.reserve(n_reserve + kLanes);
+  for (auto& a : singles_.acc) a.reserve(n_reserve + kLanes);
   cells_.reserve(n_reserve);
 }
 
@@ -95,8 +106,9 @@ void LocalPorosity::bin(const double* x, const double* y, std::size_t n) {
 template <class T>
 void LocalPorosity::fill_sorted(SumArrays<T>& a, const double* x, const double* y,
                                 const int* order, std::size_t n) {
-  a.xs.resize(n);
-  a.ys.resize(n);
+  // kLanes of padding (at the origin: finite, masked out of every sum)
+  a.xs.assign(n + kLanes, T(0));
+  a.ys.assign(n + kLanes, T(0));
   for (std::size_t k = 0; k < n; ++k) {
     a.xs[k] = static_cast<T>(x[order[k]]);
     a.ys[k] = static_cast<T>(y[order[k]]);
@@ -169,8 +181,8 @@ void LocalPorosity::sum_strip(SumArrays<T>& a, int strip) {
 
 void LocalPorosity::prepare(const double* x, const double* y, std::size_t n) {
   bin(x, y, n);
-  for (auto& a : doubles_.acc) a.resize(params_.single_precision ? 0 : n);
-  for (auto& a : singles_.acc) a.resize(params_.single_precision ? n : 0);
+  for (auto& a : doubles_.acc) a.resize(params_.single_precision ? 0 : n + kLanes);
+  for (auto& a : singles_.acc) a.resize(params_.single_precision ? n + kLanes : 0);
   solids_sum_.resize(n);
   next_strip_.store(0);
 }

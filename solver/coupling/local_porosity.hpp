@@ -71,6 +71,9 @@ class LocalPorosity {
   void work();
   void finish(double* eps);
   static constexpr int kStrips = 8;
+  // Padding of the position and sum arrays: the pair loop's widest step
+  // (8 floats, one AVX2 vector).
+  static constexpr int kLanes = 8;
 
   // sum_j f_ij of the last compute() (before lambda and the floor), per particle.
   const std::vector<double>& solids_sum() const { return solids_sum_; }

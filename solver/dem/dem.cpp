@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "solver/laws/plate_friction.hpp"
 #include "solver/laws/rolling_resistance.hpp"
@@ -353,17 +354,26 @@ double Dem::potential_energy(const Particles& p) const {
 }
 
 double Dem::max_overlap(const Particles& p) const {
-  // the closest listed pair, by squared distance (one sqrt at the end)
-  double closest2 = diameter_ * diameter_;
-  for (std::size_t k = 0; k < list_.pair_count(); ++k) {
-    const int i = list_.first_of(k), j = list_.partner(k);
-    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-    closest2 = std::min(closest2, dx * dx + dy * dy);
-  }
-  double worst = diameter_ - std::sqrt(closest2);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (double overlap : wall_overlaps(p.x[i], p.y[i], radius_, box_))
-      worst = std::max(worst, overlap);
+  // the closest listed pair, by squared distance (one sqrt at the end),
+  // and the deepest wall overlap, as a min of its negative: min is exact
+  // in any order, the same for any thread count
+  const int* first = list_.firsts();
+  const int* partner = list_.partners();
+  const double closest2 = parallel_min(static_cast<long>(list_.pair_count()), [&](long b, long e) {
+    double c = diameter_ * diameter_;
+    for (long k = b; k < e; ++k) {
+      const double dx = p.x[partner[k]] - p.x[first[k]], dy = p.y[partner[k]] - p.y[first[k]];
+      c = std::min(c, dx * dx + dy * dy);
+    }
+    return c;
+  });
+  const double wall = -parallel_min(static_cast<long>(p.size()), [&](long b, long e) {
+    double c = std::numeric_limits<double>::infinity();
+    for (long i = b; i < e; ++i)
+      for (double overlap : wall_overlaps(p.x[i], p.y[i], radius_, box_)) c = std::min(c, -overlap);
+    return c;
+  });
+  const double worst = std::max(diameter_ - std::sqrt(closest2), wall);
   return worst;
 }
 

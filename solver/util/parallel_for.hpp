@@ -12,6 +12,8 @@
 
 #include <omp.h>
 
+#include <limits>
+
 namespace bubblebed {
 
 template <class Kernel>
@@ -34,6 +36,21 @@ double parallel_max(long n, Kernel&& kernel, long min_items = 1024) {
   if (n < min_items || omp_get_max_threads() == 1) return kernel(0L, n);
   double result = 0.0;
 #pragma omp parallel reduction(max : result)
+  {
+    const long threads = omp_get_num_threads(), t = omp_get_thread_num();
+    result = kernel(n * t / threads, n * (t + 1) / threads);
+  }
+  return result;
+}
+
+// parallel_for of a kernel that returns a value: the smallest of the values
+// the kernels return (+inf for n = 0). Exact in any order: the same for any
+// thread count.
+template <class Kernel>
+double parallel_min(long n, Kernel&& kernel, long min_items = 1024) {
+  if (n < min_items || omp_get_max_threads() == 1) return kernel(0L, n);
+  double result = std::numeric_limits<double>::infinity();
+#pragma omp parallel reduction(min : result)
   {
     const long threads = omp_get_num_threads(), t = omp_get_thread_num();
     result = kernel(n * t / threads, n * (t + 1) / threads);
