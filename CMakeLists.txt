@@ -31,6 +31,7 @@ add_compile_options(-fno-math-errno -fno-trapping-math)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # render/: Debian's VTK 9.1 (built for X only) drawn into an OSMesa context.

@@ -17,12 +17,24 @@ std::string render_names(const std::string& option) {
   return "";
 }
 
+// An empty value (`friction =` in a case file, `--friction ""`) is an
+// error naming the key: CLI11 would read it as 0 (issue 13).
+const CLI::Validator kNotEmpty(
+    [](std::string& value) {
+      return value.empty() ? std::string(
+                                 "an empty value (in the case file or on the command line): give "
+                                 "a value, or leave the key out for its default")
+                           : std::string();
+    },
+    "", "not empty");
+
 }  // namespace
 
 void add_case_options(CLI::App& app, Case& c) {
   for_each_case_field(c, [&](const char* name, auto& field, const auto& help) {
     app.add_option(std::string("--") + name, field, std::string(help) + render_names(name))
         ->capture_default_str()
+        ->check(kNotEmpty)
         ->group("Case");
   });
 }

@@ -38,9 +38,10 @@ add_library(bubblebed_solver STATIC
   run/run_driver.cpp
   run/stop_request.cpp
   run/simulation.cpp
+  util/durable_file.cpp
   run/state_snapshot.cpp
 )
 target_include_directories(bubblebed_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bubblebed_solver PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen)
+target_link_libraries(bubblebed_solver PUBLIC OpenMP::OpenMP_CXX Eigen3::Eigen ZLIB::ZLIB)
 # GCC 12 warns falsely (maybe-uninitialized) inside Eigen kernels with -march=native.
 set_source_files_properties(gas/block_tridiagonal.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

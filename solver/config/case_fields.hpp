@@ -106,7 +106,8 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("pack_max_speed", c.pack_max_speed,
     "speed cap while settling (gentle deposition) [m/s], >= 0, 0 = free fall");
   f("pack_min_time", c.pack_min_time, "settle for at least [s]");
-  f("pack_max_time", c.pack_max_time, "fail if not settled after [s]");
+  f("pack_max_time", c.pack_max_time,
+    "fail if not settled after [s], > pack_min_time and finite (a limit: inf is an error)");
   f("pack_file", c.pack_file, "packed-state checkpoint file [path]");
   f("threads", c.threads, "OpenMP threads [-], 0 = all cores");
 }

@@ -203,8 +203,10 @@ void Case::validate() const {
   require_positive("pack_ke_threshold", pack_ke_threshold, "J");
   require_non_negative("pack_max_speed", pack_max_speed, "m/s");
   require_non_negative("pack_min_time", pack_min_time, "s");
-  if (!(pack_max_time > pack_min_time))
-    out_of_range("pack_max_time", pack_max_time, "> pack_min_time", "s");
+  // a limit is finite: inf would be "never give up", a packing that does
+  // not settle would never end (issue 13)
+  if (!(pack_max_time > pack_min_time) || !std::isfinite(pack_max_time))
+    out_of_range("pack_max_time", pack_max_time, "> pack_min_time and finite", "s");
   if (pack_file.empty()) throw CaseError("pack_file is empty: must be a file path");
   if (threads < 0) out_of_range("threads", threads, ">= 0 (0 = all cores)", "-");
   check_particles_fit(*this);

@@ -8,8 +8,11 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include "solver/util/byte_stream.hpp"
+#include "solver/util/checksum.hpp"
+#include "solver/util/durable_file.hpp"
 
 namespace bubblebed {
 namespace {
@@ -72,21 +75,36 @@ std::string file_bytes(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-void check_version(ByteReader& r, const std::string& path) {
+// The version after the magic; versions 3 (no checksum) and 4 are read.
+unsigned check_version(ByteReader& r, const std::string& path) {
   char magic[8];
   r.raw(magic, sizeof magic);
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
     throw std::runtime_error("checkpoint " + path + ": not a bubblebed checkpoint");
   const auto version = r.get<std::uint32_t>();
   r.get<std::uint32_t>();  // reserved
-  if (version != kCheckpointVersion) {
+  if (version != kCheckpointVersion && version != kUncheckedVersion) {
     std::ostringstream msg;
     msg << "checkpoint " << path << " is version " << version << " (written by "
         << (version < kCheckpointVersion ? "an older" : "a newer")
-        << " bubblebed); this build reads version " << kCheckpointVersion
-        << " only: pack again (bubblebed pack) or run again";
+        << " bubblebed); this build reads versions " << kUncheckedVersion << " and "
+        << kCheckpointVersion << " only: pack again (bubblebed pack) or run again";
     throw std::runtime_error(msg.str());
   }
+  return version;
+}
+
+// The bytes before the trailing CRC-32 of a version-4 file, checked.
+std::string_view checked_body(const std::string& bytes, const std::string& path) {
+  if (bytes.size() < 4) throw TruncatedBytes("file ends early (truncated?)");
+  const std::string_view body(bytes.data(), bytes.size() - 4);
+  std::uint32_t stored;
+  std::memcpy(&stored, bytes.data() + body.size(), 4);
+  if (crc32_of(body) != stored)
+    throw std::runtime_error("checkpoint " + path +
+                             " is damaged: its checksum does not match its contents (changed, "
+                             "truncated or extended after it was written); not used");
+  return body;
 }
 
 void check_fingerprint(ByteReader& r, const std::string& path, const Case& c) {
@@ -153,24 +171,19 @@ void write_checkpoint(const std::string& path, const Case& c, const Particles& p
     w.value(nl.history()[k]);
   }
   w.bytes(run ? run_state_bytes(*run, p) : std::string());
-
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write checkpoint " + tmp);
-    out.write(w.str().data(), static_cast<std::streamsize>(w.str().size()));
-    out.flush();
-    if (!out) throw std::runtime_error("error writing checkpoint " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  w.value(crc32_of(w.str()));
+  write_file_durably(path, w.str(), "checkpoint");
 }
 
 CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particles& p, Dem& dem,
                                  RunState* run) {
   const std::string bytes = file_bytes(path);
-  ByteReader r(bytes);
   try {
+    ByteReader head(bytes);
+    const std::string body(check_version(head, path) == kCheckpointVersion
+                               ? checked_body(bytes, path)
+                               : std::string_view(bytes));
+    ByteReader r(body);
     const CheckpointHeader h = read_particles(r, path, c, p, dem);
     const auto size = r.get<std::int64_t>();
     if (size < 0 || static_cast<std::size_t>(size) > r.left())

@@ -1,6 +1,6 @@
 // The checkpoint file: the whole state of a packing or of a run, so that a
 // restart continues it bit for bit. One layout, written and read here by
-// one idiom (util/byte_stream.hpp), little-endian, version 3:
+// one idiom (util/byte_stream.hpp), little-endian, version 4:
 //
 //   char[8] "BBCKPT\0\0", uint32 version, uint32 reserved,
 //   double time, int64 step, int64 n,
@@ -16,12 +16,17 @@
 //     step (d eps/dt), the particles' local porosity and drag (the local
 //     porosity is state between kernel sums), the gas: u, v, p and their
 //     previous levels, eps_old, dt_old, its step counts, the pressure level
-//     and the cached pressure factor (arrays carry an int64 length).
+//     and the cached pressure factor (arrays carry an int64 length),
+//   uint32 CRC-32 of every byte before it (util/checksum.hpp).
+// Version 3 (the same without the CRC) is read too.
 //
 // A checkpoint made with another diameter, density, box, contact law or
 // count is refused, naming the parameter; so is another version, another
-// grid, a truncated file or one with trailing bytes. Written to FILE.tmp
-// and renamed, so a reader never sees half a file.
+// grid, a file whose checksum does not match (a flipped bit, truncated,
+// extended), or one with trailing bytes; the error names the file.
+// Written durably (util/durable_file.hpp): to FILE.tmp, checked and synced,
+// then renamed, so a reader never sees half a file and a failed write
+// leaves the last good checkpoint as it was.
 #pragma once
 
 #include <string>
@@ -39,7 +44,8 @@ struct CheckpointHeader {
   long long step = 0;  // steps of the stage that wrote it (DEM steps)
 };
 
-constexpr unsigned kCheckpointVersion = 3;
+constexpr unsigned kCheckpointVersion = 4;
+constexpr unsigned kUncheckedVersion = 3;  // read too: version 4 without the checksum
 
 // What a run's checkpoint holds besides the particles (and their local
 // porosity and drag, p.coupling_arrays()).

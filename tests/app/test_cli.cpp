@@ -88,6 +88,30 @@ TEST(CliErrors, UnknownKeyInCaseFile) {
   expect_error({"--case", path, "pack"}, {"unknown key 'particle_diamter'"});
 }
 
+// Issue 13: an empty value was read as 0 (a bed without gravity or
+// friction, without a word). Every key of the case, in a case file and on
+// the command line, is refused naming the key.
+TEST(CliErrors, AnEmptyValueOfAnyKeyIsAnErrorNamingTheKey) {
+  Case c;
+  int keys = 0;
+  for_each_case_field(c, [&](const char* name, auto&, const auto&) {
+    ++keys;
+    const std::string path = "empty_value.toml";
+    std::ofstream(path) << "friction = 0.2\n" << name << " =\n";
+    expect_error({"case", path, "--resolved"}, {std::string("--") + name + ": an empty value"});
+    expect_error({"case", "--resolved", std::string("--") + name, ""},
+                 {std::string("--") + name + ": an empty value"});
+  });
+  EXPECT_GT(keys, 50);  // every key of the case (59 today)
+}
+
+// Issue 13: a limit is finite; inf would be "never give up".
+TEST(CliErrors, AnInfiniteOrNanPackingLimitIsRefused) {
+  expect_error({"pack", "--pack_max_time", "inf"}, {"pack_max_time = inf", "> pack_min_time and finite"});
+  expect_error({"pack", "--pack_max_time", "nan"}, {"pack_max_time = nan", "> pack_min_time and finite"});
+  expect_error({"run", "--end_time", "inf"}, {"end_time = inf"});
+}
+
 TEST(CliErrors, UnknownOptionAndMissingSubcommand) {
   EXPECT_EQ(run({"pack", "--frictoin", "0.2"}).code, 2);
   EXPECT_EQ(run({}).code, 2);

@@ -6,7 +6,9 @@
 
 #include <omp.h>
 
+#include <filesystem>
 #include <fstream>
+#include <random>
 
 #include "solver/dem/dem.hpp"
 #include "solver/run/checkpoint.hpp"
@@ -122,8 +124,108 @@ TEST(Checkpoint, RefusesOtherCaseTruncatedFileAndWrongMagic) {
     FAIL() << "expected the version to be refused";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("is version 2 (written by an older bubblebed); this "
-                                         "build reads version 3"),
+                                         "build reads versions 3 and 4"),
               std::string::npos)
         << e.what();
   }
+}
+
+namespace {
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+}  // namespace
+
+// Issue 13: one flipped bit anywhere in the file (300 random offsets of a
+// packing's checkpoint, seeded) is refused with an error naming the file:
+// the magic, the version, or the CRC-32 over the rest (which catches every
+// single-bit error, ISO 3309).
+TEST(Checkpoint, AFlippedBitAnywhereIsRefusedNamingTheFile) {
+  Case c = small_case();
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
+  write_checkpoint("flip.bbck", c, p, dem, {0.25, 17});
+  const std::string good = bytes_of("flip.bbck");
+  std::mt19937 rng(13);
+  std::uniform_int_distribution<std::size_t> offset(0, good.size() - 1);
+  std::uniform_int_distribution<int> bit(0, 7);
+  int refused = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::string bad = good;
+    bad[offset(rng)] ^= static_cast<char>(1 << bit(rng));
+    write_bytes("flipped.bbck", bad);
+    Particles q;
+    Dem d(module_parameters(c).dem, p.size());
+    try {
+      read_checkpoint("flipped.bbck", c, q, d);
+    } catch (const std::runtime_error& e) {
+      ++refused;
+      EXPECT_NE(std::string(e.what()).find("flipped.bbck"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(refused, 300);
+  // the reserved word of the header is outside the version check: the CRC
+  std::string reserved = good;
+  reserved[12] ^= 1;
+  write_bytes("flipped.bbck", reserved);
+  Particles q;
+  try {
+    read_checkpoint("flipped.bbck", c, q, dem);
+    FAIL() << "expected the checksum to refuse it";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("flipped.bbck is damaged: its checksum does not match"),
+              std::string::npos)
+        << e.what();
+  }
+  // and the unchanged file still reads, to the same particles
+  Particles r;
+  const CheckpointHeader h = read_checkpoint("flip.bbck", c, r, dem);
+  EXPECT_EQ(h.step, 17);
+  expect_identical(p, r);
+}
+
+// Version 3 (before the checksum) is still read: the same file without the
+// trailing CRC and with the version word 3.
+TEST(Checkpoint, VersionThreeWithoutTheChecksumIsStillRead) {
+  Case c = small_case();
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
+  write_checkpoint("v4.bbck", c, p, dem, {0.5, 3});
+  std::string v3 = bytes_of("v4.bbck");
+  v3.resize(v3.size() - 4);
+  v3[8] = 3;
+  write_bytes("v3.bbck", v3);
+  Particles q;
+  EXPECT_EQ(read_checkpoint("v3.bbck", c, q, dem).step, 3);
+  expect_identical(p, q);
+}
+
+// A checkpoint that cannot be written (here its FILE.tmp is a directory)
+// throws naming the file and leaves the last good checkpoint as it was.
+TEST(Checkpoint, AFailedWriteLeavesTheLastGoodCheckpoint) {
+  namespace fs = std::filesystem;
+  Case c = small_case();
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
+  fs::remove_all("kept.bbck.tmp");
+  write_checkpoint("kept.bbck", c, p, dem, {1.0, 5});
+  const std::string before = bytes_of("kept.bbck");
+  fs::create_directory("kept.bbck.tmp");
+  Particles moved = p;
+  moved.x[0] += 1e-4;
+  try {
+    write_checkpoint("kept.bbck", c, moved, dem, {2.0, 9});
+    FAIL() << "expected the write to fail";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checkpoint kept.bbck.tmp"), std::string::npos) << e.what();
+  }
+  fs::remove_all("kept.bbck.tmp");
+  EXPECT_EQ(bytes_of("kept.bbck"), before);
 }
