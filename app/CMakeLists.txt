@@ -14,7 +14,9 @@ add_library(bubblebed_cli STATIC
   cli.cpp
   pack_command.cpp
   render_command.cpp
+  restart_case.cpp
   run_command.cpp
+  run_lock.cpp
   run_series_file.cpp
   run_snapshot.cpp
   run_statistics.cpp

@@ -76,7 +76,14 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   add_case_options(*run, c);
   run->fallthrough();
   bool run_restart = false, run_overwrite = false;
-  run->add_flag("--restart", run_restart, "continue the run in run_dir from its checkpoint");
+  run->add_flag("--restart", run_restart,
+                "continue the run in run_dir from its checkpoint, with the case it was made with: "
+                "only end_time, threads, checkpoint_interval, run_dir and pack_file may differ "
+                "(any other difference is refused, naming the keys)");
+  bool run_accept_changes = false;
+  run->add_flag("--accept_changes", run_accept_changes,
+                "with --restart: let any key differ from the run's case; each difference is "
+                "listed and takes effect (the run becomes another run from that time on)");
   run->add_flag("--overwrite", run_overwrite, "replace a run already in run_dir");
   auto* analyze = app.add_subcommand(
       "analyze", "signals of a run against the experiment and the paper: range, dominant "
@@ -202,9 +209,14 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
         err << "error: --restart and --overwrite exclude each other\n";
         return 2;
       }
-      return run_command(c, run_restart    ? RunStart::Restart
-                            : run_overwrite ? RunStart::Overwrite
-                                            : RunStart::Fresh,
+      if (run_accept_changes && !run_restart) {
+        err << "error: --accept_changes goes with --restart\n";
+        return 2;
+      }
+      return run_command(c, run_accept_changes ? RunStart::RestartWithChanges
+                            : run_restart      ? RunStart::Restart
+                            : run_overwrite    ? RunStart::Overwrite
+                                               : RunStart::Fresh,
                          out, err);
     }
     if (bench_dem->parsed()) return bench_dem_command(c, bench_steps, bench_repeats, out, err);

@@ -1,13 +1,17 @@
 #include "app/run_command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <fstream>
 #include <memory>
 
 #include "app/pack_command.hpp"
 #include "app/progress.hpp"
+#include "app/restart_case.hpp"
+#include "app/run_lock.hpp"
 #include "app/run_snapshot.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/config/startup_report.hpp"
@@ -143,17 +147,72 @@ int report_end(const RunResult& r, const Simulation& sim, const std::string& che
   return 0;
 }
 
+// --restart: the case given against the one the checkpoint was written
+// with (app/restart_case.hpp). False (with the error said) if it may not
+// continue.
+bool restart_case_agrees(const Case& c, const std::string& checkpoint, bool accept_changes,
+                         std::ostream& out, std::ostream& err) {
+  std::string run_case;
+  try {
+    run_case = read_checkpoint_info(checkpoint).case_toml;
+  } catch (const std::runtime_error& e) {
+    err << "error: --restart: " << e.what() << "\n";
+    return false;
+  }
+  if (run_case.empty()) {
+    out << "run: --restart: " << checkpoint
+        << " (version 3) holds no case: the case given is used unchecked\n";
+    return true;
+  }
+  const std::vector<RestartDifference> diffs = restart_differences(run_case, c);
+  const bool refused =
+      !accept_changes && std::any_of(diffs.begin(), diffs.end(), [](const RestartDifference& d) {
+        return !d.takes_effect;
+      });
+  if (refused) {
+    err << "error: --restart: the case given differs from the one the run was made with (held "
+           "in "
+        << checkpoint << "):";
+    for (const RestartDifference& d : diffs)
+      if (!d.takes_effect)
+        err << "\n  " << d.key << " = " << d.given_value << " given, " << d.run_value
+            << " in the run";
+    err << "\nOnly";
+    const std::size_t n = std::size(kRestartChangeable);
+    for (std::size_t k = 0; k < n; ++k)
+      err << (k == 0 ? " " : k + 1 == n ? " and " : ", ") << kRestartChangeable[k];
+    err << " may change on a restart. Continue with the run's case (bubblebed run "
+        << (fs::path(c.run_dir) / "case.toml").string()
+        << " --restart, if not edited since), change it on purpose (--accept_changes), or start "
+           "a new run (--overwrite, or another --run_dir)\n";
+    return false;
+  }
+  for (const RestartDifference& d : diffs)
+    out << "run: --restart: " << d.key << " = " << d.given_value << " takes effect (the run had "
+        << d.run_value << ")\n";
+  return true;
+}
+
 }  // namespace
 
 int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& err) {
   const fs::path dir(c.run_dir);
   const std::string diagnostics = (dir / "diagnostics.csv").string();
   const std::string checkpoint = (dir / "checkpoint.bbck").string();
-  const bool restart = start == RunStart::Restart;
+  const bool restart = start == RunStart::Restart || start == RunStart::RestartWithChanges;
+  const RunLock lock(c.run_dir);
+  if (!lock.held()) {
+    err << "error: run_dir = " << c.run_dir << " is " << lock.why_not()
+        << ": wait for that run to end, or choose another --run_dir\n";
+    return 2;
+  }
   if (restart && !fs::exists(checkpoint)) {
     err << "error: --restart: no checkpoint " << checkpoint << " to continue from\n";
     return 2;
   }
+  if (restart &&
+      !restart_case_agrees(c, checkpoint, start == RunStart::RestartWithChanges, out, err))
+    return 2;
   if (start == RunStart::Fresh && fs::exists(diagnostics)) {
     err << "error: run_dir = " << c.run_dir << " holds a run already (diagnostics.csv): "
         << "continue it with --restart, replace it with --overwrite, or set --run_dir\n";

@@ -7,7 +7,10 @@
 
 namespace bubblebed {
 
-enum class RunStart { Fresh, Overwrite, Restart };
+// Restart continues with the case the run was made with (only the keys of
+// restart_case.hpp may differ); RestartWithChanges lets every key differ,
+// each listed as taking effect (--restart --accept_changes).
+enum class RunStart { Fresh, Overwrite, Restart, RestartWithChanges };
 
 // Runs c to c.end_time in c.run_dir (case.toml, diagnostics.csv,
 // checkpoint.bbck, summary.txt). Returns the exit code: 0 done, 2 bad

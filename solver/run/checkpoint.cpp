@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "solver/config/case_fields.hpp"
 #include "solver/util/byte_stream.hpp"
 #include "solver/util/checksum.hpp"
 #include "solver/util/durable_file.hpp"
@@ -69,6 +70,16 @@ void read_run_state(ByteReader& r, const std::string& path, RunState& run, Parti
     if (a->size() != p.size()) throw TruncatedBytes("a particle array of another size");
 }
 
+// An int64 length and that many bytes (ByteWriter::bytes).
+std::string read_bytes(ByteReader& r) {
+  const auto size = r.get<std::int64_t>();
+  if (size < 0 || static_cast<std::size_t>(size) > r.left())
+    throw TruncatedBytes("file ends early (truncated?)");
+  std::string b(static_cast<std::size_t>(size), '\0');
+  r.raw(b.data(), b.size());
+  return b;
+}
+
 std::string file_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open checkpoint " + path);
@@ -120,14 +131,37 @@ void check_fingerprint(ByteReader& r, const std::string& path, const Case& c) {
   }
 }
 
-CheckpointHeader read_particles(ByteReader& r, const std::string& path, const Case& c,
-                                Particles& p, Dem& dem) {
-  check_version(r, path);
+// The checked contents of a file (the bytes before a version-4 file's CRC)
+// and its version.
+std::string checked_contents(const std::string& path, unsigned& version) {
+  const std::string bytes = file_bytes(path);
+  ByteReader head(bytes);
+  version = check_version(head, path);
+  return version == kCheckpointVersion ? std::string(checked_body(bytes, path)) : bytes;
+}
+
+// The header: version, time, step, count, fingerprint (checked against c
+// unless null) and, from version 4, the case text.
+CheckpointHeader read_header(ByteReader& r, const std::string& path, const Case* c,
+                             std::int64_t& n, std::string& case_toml) {
+  const unsigned version = check_version(r, path);
   CheckpointHeader h;
   h.time = r.get<double>();
   h.step = r.get<std::int64_t>();
-  const auto n = r.get<std::int64_t>();
-  check_fingerprint(r, path, c);
+  n = r.get<std::int64_t>();
+  if (c)
+    check_fingerprint(r, path, *c);
+  else
+    for (int q = 0; q < 8; ++q) r.get<double>();
+  if (version == kCheckpointVersion) case_toml = read_bytes(r);
+  return h;
+}
+
+CheckpointHeader read_particles(ByteReader& r, const std::string& path, const Case& c,
+                                Particles& p, Dem& dem) {
+  std::int64_t n = 0;
+  std::string case_toml;
+  const CheckpointHeader h = read_header(r, path, &c, n, case_toml);
   if (n < 0 || static_cast<std::size_t>(n) > r.left() / sizeof(double))
     throw TruncatedBytes("file ends early (truncated?)");
   p.resize(static_cast<std::size_t>(n));
@@ -158,6 +192,7 @@ void write_checkpoint(const std::string& path, const Case& c, const Particles& p
   w.value(static_cast<std::int64_t>(h.step));
   w.value(static_cast<std::int64_t>(p.size()));
   for (double f : fingerprint(c)) w.value(f);
+  w.bytes(to_toml(c));
   for (const auto* a : p.double_arrays()) w.raw(a->data(), a->size());
   w.raw(p.id.data(), p.id.size());
   const NeighbourList& nl = dem.neighbours();
@@ -177,19 +212,12 @@ void write_checkpoint(const std::string& path, const Case& c, const Particles& p
 
 CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particles& p, Dem& dem,
                                  RunState* run) {
-  const std::string bytes = file_bytes(path);
   try {
-    ByteReader head(bytes);
-    const std::string body(check_version(head, path) == kCheckpointVersion
-                               ? checked_body(bytes, path)
-                               : std::string_view(bytes));
+    unsigned version = 0;
+    const std::string body = checked_contents(path, version);
     ByteReader r(body);
     const CheckpointHeader h = read_particles(r, path, c, p, dem);
-    const auto size = r.get<std::int64_t>();
-    if (size < 0 || static_cast<std::size_t>(size) > r.left())
-      throw TruncatedBytes("file ends early (truncated?)");
-    std::string state(static_cast<std::size_t>(size), '\0');
-    r.raw(state.data(), state.size());
+    const std::string state = read_bytes(r);
     if (!r.at_end())
       throw std::runtime_error("checkpoint " + path + ": trailing bytes after the state "
                                "(written by another version?)");
@@ -202,6 +230,20 @@ CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particl
         throw std::runtime_error("checkpoint " + path + ": trailing run-state bytes");
     }
     return h;
+  } catch (const TruncatedBytes& e) {
+    throw std::runtime_error("checkpoint " + path + ": " + e.what());
+  }
+}
+
+CheckpointInfo read_checkpoint_info(const std::string& path) {
+  try {
+    unsigned version = 0;
+    const std::string body = checked_contents(path, version);
+    ByteReader r(body);
+    std::int64_t n = 0;
+    CheckpointInfo info;
+    info.header = read_header(r, path, nullptr, n, info.case_toml);
+    return info;
   } catch (const TruncatedBytes& e) {
     throw std::runtime_error("checkpoint " + path + ": " + e.what());
   }

@@ -5,6 +5,7 @@
 //   char[8] "BBCKPT\0\0", uint32 version, uint32 reserved,
 //   double time, int64 step, int64 n,
 //   double[8] fingerprint (diameter, density, width, height, k_n, e, f, count),
+//   int64 size, then the case it was written with (to_toml, every key),
 //   n doubles each: x y vx vy omega fx fy torque fx_ext fy_ext xi_wall[0..3]
 //     (positions, velocities, spins, the last contact forces that the first
 //     half-kick of the next step needs, the gas forces, the wall histories),
@@ -18,7 +19,7 @@
 //     previous levels, eps_old, dt_old, its step counts, the pressure level
 //     and the cached pressure factor (arrays carry an int64 length),
 //   uint32 CRC-32 of every byte before it (util/checksum.hpp).
-// Version 3 (the same without the CRC) is read too.
+// Version 3 (the same without the case and the CRC) is read too.
 //
 // A checkpoint made with another diameter, density, box, contact law or
 // count is refused, naming the parameter; so is another version, another
@@ -67,5 +68,14 @@ void write_checkpoint(const std::string& path, const Case& c, const Particles& p
 // std::runtime_error naming the file and the first difference.
 CheckpointHeader read_checkpoint(const std::string& path, const Case& c, Particles& p, Dem& dem,
                                  RunState* run = nullptr);
+
+// The header alone (the file's checksum checked), whatever the case of the
+// caller: time, step and the case the file was written with (its to_toml;
+// empty for version 3).
+struct CheckpointInfo {
+  CheckpointHeader header;
+  std::string case_toml;
+};
+CheckpointInfo read_checkpoint_info(const std::string& path);
 
 }  // namespace bubblebed

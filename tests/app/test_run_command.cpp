@@ -82,14 +82,17 @@ TEST(RunCommand, WritesTheRunDirectoryRestartsAndGuardsStopIt) {
   // restart with an inlet of 200 m/s: the gas CFL number exceeds 1 in the
   // first step; the run stops, names it, and keeps the checkpoint of 0.006 s
   const std::string before = file_bytes("small_run/run/checkpoint.bbck");
-  const Outcome blow = bubblebed_cli({"run", "--restart", "--end_time", "0.01", "--inlet_velocity", "200"});
+  const Outcome blow = bubblebed_cli(
+      {"run", "--restart", "--accept_changes", "--end_time", "0.01", "--inlet_velocity", "200"});
   EXPECT_EQ(blow.code, 3);
+  EXPECT_NE(blow.out.find("inlet_velocity = 200 takes effect (the run had 0.9)"), std::string::npos)
+      << blow.out;
   for (const char* part : {"gas CFL number", "above 1", "t = 0.00605 s", "step 121", "is kept"})
     EXPECT_NE(blow.err.find(part), std::string::npos) << "\"" << blow.err << "\" lacks " << part;
   EXPECT_EQ(file_bytes("small_run/run/checkpoint.bbck"), before);
 
   // SIMPLER not converging is a guard too
-  const Outcome simpler = bubblebed_cli({"run", "--restart", "--end_time", "0.01",
+  const Outcome simpler = bubblebed_cli({"run", "--restart", "--accept_changes", "--end_time", "0.01",
                                          "--gas_max_outer_iterations", "1", "--gas_mass_tolerance", "1e-14"});
   EXPECT_EQ(simpler.code, 3);
   EXPECT_NE(simpler.err.find("SIMPLER did not converge"), std::string::npos) << simpler.err;
@@ -108,7 +111,51 @@ TEST(RunCommand, BadRunOptionsAreRejected) {
   }
 }
 
-TEST(RunCommand, InterruptSavesTheStateAndRestartContinues) {
+// Issue 13: a restart with another case would silently be another run. The
+// checkpoint holds the case it was made with; a difference is refused,
+// naming each key with both values, and nothing is written; end_time may
+// change and takes effect.
+TEST(RunCommand, RestartRefusesAnotherCaseNamingTheKeys) {
+  fs::remove_all("small_run");
+  ASSERT_EQ(bubblebed_cli({"run", "--end_time", "0.002"}).code, 0);
+  const std::string diag = file_bytes("small_run/run/diagnostics.csv");
+  const std::string toml = file_bytes("small_run/run/case.toml");
+  const Outcome other = bubblebed_cli({"run", "--restart", "--end_time", "0.004", "--cfd_dt",
+                                       "2.5e-05", "--friction", "0.5"});
+  EXPECT_EQ(other.code, 2);
+  for (const char* part : {"the case given differs from the one the run was made with",
+                           "cfd_dt = 2.5e-05 given, 5e-05 in the run",
+                           "friction = 0.5 given, 0.3 in the run"})
+    EXPECT_NE(other.err.find(part), std::string::npos) << other.err;
+  EXPECT_EQ(other.err.find("end_time ="), std::string::npos) << other.err;
+  EXPECT_EQ(file_bytes("small_run/run/diagnostics.csv"), diag);
+  EXPECT_EQ(file_bytes("small_run/run/case.toml"), toml);
+  // the run's case.toml edited afterwards, then given: refused the same way
+  {
+    std::string edited = toml;
+    const std::size_t at = edited.find("kernel_lambda = 1.12");
+    ASSERT_NE(at, std::string::npos);
+    edited.replace(at, 20, "kernel_lambda = 1.5");
+    std::ofstream("small_run/edited.toml") << edited;
+  }
+  const Outcome edited = bubblebed_cli({"run", "small_run/edited.toml", "--restart"});
+  EXPECT_EQ(edited.code, 2);
+  EXPECT_NE(edited.err.find("kernel_lambda = 1.5 given, 1.12 in the run"), std::string::npos)
+      << edited.err;
+  // end_time alone: continues, and says so
+  const Outcome longer = bubblebed_cli({"run", "--restart", "--end_time", "0.003"});
+  EXPECT_EQ(longer.code, 0) << longer.err;
+  EXPECT_NE(longer.out.find("end_time = 0.003 takes effect (the run had 0.002)"), std::string::npos)
+      << longer.out;
+}
+
+// An interrupt (Ctrl-C, SIGINT) or a SIGTERM (a batch system's stop, a
+// shutdown) saves the state and exits with 130; the run continues with
+// --restart. While the run lives, a second run into its directory is
+// refused (issue 13: a lock), naming the holder.
+class Interrupt : public ::testing::TestWithParam<int> {};
+
+TEST_P(Interrupt, SavesTheStateAndRestartContinues) {
   fs::remove_all("small_run");
   ASSERT_EQ(bubblebed_cli({"pack"}).code, 0);
   // the app in a process of its own (a fork of this multi-threaded test
@@ -125,10 +172,16 @@ TEST(RunCommand, InterruptSavesTheStateAndRestartContinues) {
     execv(BUBBLEBED_APP, const_cast<char* const*>(argv));
     _exit(127);
   }
-  // let it run a while, then interrupt it as Ctrl-C would
+  // let it run a while, try a second run beside it, then interrupt it
   for (int k = 0; k < 100 && !fs::exists("small_run/run/diagnostics.csv"); ++k) usleep(50000);
   usleep(500000);
-  kill(child, SIGINT);
+  const Outcome beside = bubblebed_cli({"run", "--restart", "--end_time", "100"});
+  EXPECT_EQ(beside.code, 2);
+  EXPECT_NE(beside.err.find("run_dir = small_run/run is in use by another bubblebed run (process " +
+                            std::to_string(child) + ","),
+            std::string::npos)
+      << beside.err;
+  kill(child, GetParam());
   int status = 0;
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
@@ -139,3 +192,5 @@ TEST(RunCommand, InterruptSavesTheStateAndRestartContinues) {
   // already there; both end in a complete run directory with exit 0
   EXPECT_EQ(more.code, 0) << more.err;
 }
+
+INSTANTIATE_TEST_SUITE_P(SigintAndSigterm, Interrupt, ::testing::Values(SIGINT, SIGTERM));

@@ -7,9 +7,11 @@
 #include <omp.h>
 
 #include <filesystem>
+#include <cstring>
 #include <fstream>
 #include <random>
 
+#include "solver/config/case_fields.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/module_parameters.hpp"
@@ -191,8 +193,8 @@ TEST(Checkpoint, AFlippedBitAnywhereIsRefusedNamingTheFile) {
   expect_identical(p, r);
 }
 
-// Version 3 (before the checksum) is still read: the same file without the
-// trailing CRC and with the version word 3.
+// Version 3 (before the case text and the checksum) is still read: the
+// same file without them and with the version word 3.
 TEST(Checkpoint, VersionThreeWithoutTheChecksumIsStillRead) {
   Case c = small_case();
   Particles p = insert_random(module_parameters(c).packing);
@@ -200,11 +202,34 @@ TEST(Checkpoint, VersionThreeWithoutTheChecksumIsStillRead) {
   write_checkpoint("v4.bbck", c, p, dem, {0.5, 3});
   std::string v3 = bytes_of("v4.bbck");
   v3.resize(v3.size() - 4);
+  // the case text: an int64 length after magic, version, reserved, time,
+  // step, count and the 8 fingerprint doubles (16 + 24 + 64 bytes)
+  constexpr std::size_t kCaseAt = 104;
+  std::int64_t length;
+  std::memcpy(&length, v3.data() + kCaseAt, sizeof length);
+  ASSERT_EQ(std::string(v3.data() + kCaseAt + 8, static_cast<std::size_t>(length)), to_toml(c));
+  v3.erase(kCaseAt, 8 + static_cast<std::size_t>(length));
   v3[8] = 3;
   write_bytes("v3.bbck", v3);
   Particles q;
   EXPECT_EQ(read_checkpoint("v3.bbck", c, q, dem).step, 3);
   expect_identical(p, q);
+  EXPECT_EQ(read_checkpoint_info("v3.bbck").case_toml, "");
+}
+
+// The case a checkpoint was written with is in it (for --restart to
+// compare), read whatever the caller's case.
+TEST(Checkpoint, HoldsTheCaseItWasWrittenWith) {
+  Case c = small_case();
+  c.cfd_dt = 1e-4;
+  Particles p = insert_random(module_parameters(c).packing);
+  Dem dem(module_parameters(c).dem, p.size());
+  write_checkpoint("with_case.bbck", c, p, dem, {0.75, 11});
+  const CheckpointInfo info = read_checkpoint_info("with_case.bbck");
+  EXPECT_EQ(info.case_toml, to_toml(c));
+  EXPECT_NE(info.case_toml.find("cfd_dt = 0.0001"), std::string::npos);
+  EXPECT_EQ(info.header.step, 11);
+  EXPECT_DOUBLE_EQ(info.header.time, 0.75);
 }
 
 // A checkpoint that cannot be written (here its FILE.tmp is a directory)
