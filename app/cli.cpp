@@ -22,6 +22,7 @@
 #include "app/study_command.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/run/packing.hpp"
+#include "solver/util/durable_file.hpp"
 #include "solver/util/name_table.hpp"
 
 namespace bubblebed {
@@ -229,6 +230,9 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   } catch (const PackingError& e) {
     err << "error: " << e.what() << "\n";
     return 2;
+  } catch (const FileWriteError& e) {
+    err << "error: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     err << "error: " << e.what() << "\n";
     return 3;

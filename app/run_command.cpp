@@ -7,6 +7,7 @@
 #include <iterator>
 #include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "app/pack_command.hpp"
 #include "app/progress.hpp"
@@ -21,6 +22,7 @@
 #include "solver/run/run_driver.hpp"
 #include "solver/run/simulation.hpp"
 #include "solver/run/stop_request.hpp"
+#include "solver/util/durable_file.hpp"
 
 namespace bubblebed {
 namespace {
@@ -129,19 +131,42 @@ void write_summary(const Case& c, const RunResult& r, std::ostream& out) {
   out << line;
   std::ofstream f(fs::path(c.run_dir) / "summary.txt", std::ios::app);
   f << line;
+  f.flush();
+  if (!f) throw FileWriteError("cannot write " + (fs::path(c.run_dir) / "summary.txt").string());
+}
+
+// What a stopped run keeps: its last checkpoint, or (stopped before the
+// first) its diagnostics and series only.
+std::string what_is_kept(const Case& c, const std::string& checkpoint, const char* then) {
+  std::ostringstream m;
+  if (fs::exists(checkpoint))
+    m << "the last checkpoint " << checkpoint << " is kept (t = "
+      << read_checkpoint_info(checkpoint).header.time << " s; " << then << ")";
+  else
+    m << "no checkpoint yet (the first is due at t = " << c.checkpoint_interval << " s): "
+      << c.run_dir
+      << " keeps diagnostics.csv and the series up to the stop, nothing to continue from (run "
+         "again with --overwrite)";
+  return m.str();
 }
 
 // The exit code of a run that ended, with what it says.
-int report_end(const RunResult& r, const Simulation& sim, const std::string& checkpoint,
-               std::ostream& err) {
+int report_end(const Case& c, const RunResult& r, const Simulation& sim,
+               const std::string& checkpoint, std::ostream& err) {
   if (r.end == RunEnd::interrupted) {
     err << "run: interrupted at t = " << sim.time() << " s; state saved to " << checkpoint
         << " (continue with --restart)\n";
     return 130;
   }
+  if (r.end == RunEnd::output_failed) {
+    err << "error: run stopped at t = " << sim.time() << " s: " << r.guard << "; "
+        << what_is_kept(c, checkpoint, "free space, then continue with --restart") << "\n";
+    return 4;
+  }
   if (r.end == RunEnd::stopped) {
-    err << "error: run stopped: " << r.guard << "; the last checkpoint " << checkpoint
-        << (fs::exists(checkpoint) ? " is kept" : " was not written yet") << "\n";
+    err << "error: run stopped: " << r.guard << "; "
+        << what_is_kept(c, checkpoint, "continue with --restart --accept_changes and a remedy")
+        << "\n";
     return 3;
   }
   return 0;
@@ -221,7 +246,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   if (start == RunStart::Overwrite)
     for (const char* old : {"particles", "fields", "frames"}) fs::remove_all(dir / old);
   fs::create_directories(dir);
-  { std::ofstream(dir / "case.toml") << to_toml(c); }
+  write_file_durably((dir / "case.toml").string(), to_toml(c), "case");
   const ModuleParameters m = module_parameters(c);
   report_derived(c, m.derived, out);
   report_grid(c, out);
@@ -241,8 +266,14 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   ProgressObserver progress(c, sim.steps(), end, err);
   const SignalStop stop;
   const RunResult r = run_until(sim, end, {&diag, &output, &checkpoints, &progress}, &stop);
-  const int code = report_end(r, sim, checkpoint, err);
-  if (const auto stats = output.finish()) report_output(*stats, r.wall_s, out);
+  const int code = report_end(c, r, sim, checkpoint, err);
+  try {
+    if (const auto stats = output.finish()) report_output(*stats, r.wall_s, out);
+  } catch (const FileWriteError& e) {
+    if (code != 0) return code;  // said already
+    err << "error: " << e.what() << "; the run's checkpoint " << checkpoint << " is complete\n";
+    return 4;
+  }
   if (code != 0) return code;
   if (r.steps > 0)
     write_summary(c, r, out);

@@ -1,5 +1,7 @@
 #include "render/run_output.hpp"
 
+#include "solver/util/durable_file.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -55,7 +57,7 @@ void RunOutput::submit(Snapshot&& s) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [&] { return queue_.size() < 2 || !error_.empty(); });
   stats_.solver_wait_ms += ms_since(t0);
-  if (!error_.empty()) throw std::runtime_error("output: " + error_);
+  if (!error_.empty()) throw FileWriteError("output: " + error_);
   queue_.push_back(std::move(s));
   changed_.notify_all();
 }
@@ -125,7 +127,7 @@ OutputStats RunOutput::finish() {
   }
   if (worker_.joinable()) worker_.join();
   finished_ = true;
-  if (!error_.empty()) throw std::runtime_error("output: " + error_);
+  if (!error_.empty()) throw FileWriteError("output: " + error_);
   if (options_.frames && options_.movie) {
     for (Scene sc : options_.scenes) {
       // every frame of the scene in the run directory (a restarted run's too)

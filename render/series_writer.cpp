@@ -1,6 +1,10 @@
 // render/series_writer.cpp: XML writers, temporary names, atomic .pvd.
 #include "render/series_writer.hpp"
 
+#include <sstream>
+
+#include "solver/util/durable_file.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -101,7 +105,12 @@ std::string SeriesWriter::write(double time, vtkDataObject* data) {
   const std::string file = name_ + "/" + name_ + number + extension(data);
   const fs::path path = fs::path(dir_) / file;
   const std::string tmp = path.string() + ".tmp";
-  if (!write_xml(data, tmp, level_)) throw std::runtime_error("cannot write " + tmp);
+  if (!write_xml(data, tmp, level_)) {
+    std::error_code ec;
+    fs::remove(tmp, ec);
+    throw FileWriteError("cannot write series file " + tmp +
+                         " (VTK's writer failed: a full disk or an unwritable directory?)");
+  }
   fs::rename(tmp, path);
   entries_.push_back({time, file});
   ++next_index_;
@@ -109,24 +118,20 @@ std::string SeriesWriter::write(double time, vtkDataObject* data) {
   return path.string();
 }
 
+// Durably (util/durable_file.hpp): a failed write leaves the last .pvd.
 void SeriesWriter::write_pvd() const {
-  const std::string path = pvd_path(), tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << "<?xml version=\"1.0\"?>\n"
-           "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-           "  <Collection>\n";
-    char line[64];
-    for (const SeriesEntry& e : entries_) {
-      std::snprintf(line, sizeof line, "%.17g", e.time);
-      out << "    <DataSet timestep=\"" << line << "\" group=\"\" part=\"0\" file=\"" << e.file
-          << "\"/>\n";
-    }
-    out << "  </Collection>\n</VTKFile>\n";
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write " + tmp);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+         "  <Collection>\n";
+  char line[64];
+  for (const SeriesEntry& e : entries_) {
+    std::snprintf(line, sizeof line, "%.17g", e.time);
+    out << "    <DataSet timestep=\"" << line << "\" group=\"\" part=\"0\" file=\"" << e.file
+        << "\"/>\n";
   }
-  fs::rename(tmp, path);
+  out << "  </Collection>\n</VTKFile>\n";
+  write_file_durably(pvd_path(), out.str(), "series");
 }
 
 }  // namespace bubblebed::render

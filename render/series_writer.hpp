@@ -9,8 +9,9 @@
 // when complete; only then is the .pvd rewritten, again to a temporary and
 // renamed (rename is atomic on POSIX). A run killed at any moment leaves a
 // .pvd that is complete XML and names only complete files (possibly minus
-// the last one). Not fsync'ed: this protects against a killed process, not
-// against a power cut.
+// the last one). The .pvd is written durably (util/durable_file.hpp:
+// checked and synced), so a full disk leaves the last complete .pvd; a data
+// file that cannot be written throws FileWriteError (the run stops, exit 4).
 //
 // Restart: resume() re-opens an existing collection, keeps the entries
 // before the restart time and continues the numbering after them.

@@ -1,6 +1,8 @@
 #include "solver/run/diagnostics.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "solver/measures/bed_height.hpp"
+#include "solver/util/durable_file.hpp"
 #include "solver/measures/bubbles.hpp"
 #include "solver/measures/circulation.hpp"
 #include "solver/measures/gas_flux.hpp"
@@ -107,22 +110,33 @@ std::string diagnostics_column_name(const std::string& key, double probe_height)
 
 DiagnosticsFile::DiagnosticsFile(const std::string& path, double probe_height, bool append,
                                  double keep_until)
-    : columns_(diagnostics_columns(probe_height)) {
-  std::vector<std::string> kept;
+    : path_(path), columns_(diagnostics_columns(probe_height)) {
+  // the header and (a restart) the rows kept, written durably: a failed
+  // write leaves the old file as it was (util/durable_file.hpp)
+  std::string start;
+  for (std::size_t k = 0; k < columns_.size(); ++k)
+    start += (k ? "," : "") + columns_[k].name;
+  start += "\n";
   if (append) {
     std::ifstream in(path);
     std::string line;
     std::getline(in, line);  // header
+    // (a row cut short by a failed write has fewer columns: dropped)
+    const auto commas = static_cast<std::ptrdiff_t>(columns_.size()) - 1;
     while (std::getline(in, line))
-      if (!line.empty() && std::stod(line) <= keep_until * (1.0 + 1e-12)) kept.push_back(line);
+      if (std::count(line.begin(), line.end(), ',') == commas &&
+          std::stod(line) <= keep_until * (1.0 + 1e-12))
+        start += line + "\n";
   }
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write " + path);
-  for (std::size_t k = 0; k < columns_.size(); ++k)
-    std::fprintf(file_, "%s%s", k ? "," : "", columns_[k].name.c_str());
-  std::fprintf(file_, "\n");
-  for (const auto& l : kept) std::fprintf(file_, "%s\n", l.c_str());
-  std::fflush(file_);
+  write_file_durably(path, start, "diagnostics");
+  file_ = std::fopen(path.c_str(), "a");
+  if (!file_) throw FileWriteError("cannot write diagnostics " + path + ": " + std::strerror(errno));
+}
+
+void DiagnosticsFile::check(const char* doing) {
+  if (std::ferror(file_) || std::fflush(file_) != 0)
+    throw FileWriteError(std::string("cannot ") + doing + " diagnostics " + path_ + ": " +
+                         std::strerror(errno));
 }
 
 DiagnosticsFile::~DiagnosticsFile() {
@@ -135,7 +149,7 @@ void DiagnosticsFile::write(const DiagnosticsRow& r) {
     std::fprintf(file_, columns_[k].format, r.*columns_[k].field);
   }
   std::fputc('\n', file_);
-  std::fflush(file_);
+  check("write");
 }
 
 void IntervalReduction::add(const DiagnosticsRow& step) {

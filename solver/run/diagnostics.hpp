@@ -108,6 +108,9 @@ class DiagnosticsFile {
   const std::vector<DiagnosticsColumn>& columns() const { return columns_; }
 
  private:
+  void check(const char* doing);  // throws FileWriteError after a failed write
+
+  std::string path_;
   std::FILE* file_ = nullptr;
   std::vector<DiagnosticsColumn> columns_;
 };

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 
+#include "solver/util/durable_file.hpp"
+
 namespace bubblebed {
 
 RunResult run_until(Simulation& sim, long end_step, const std::vector<RunObserver*>& observers,
@@ -21,6 +23,9 @@ RunResult run_until(Simulation& sim, long end_step, const std::vector<RunObserve
     r.end = sim.steps() < end_step ? RunEnd::interrupted : RunEnd::finished;
   } catch (const StabilityError& e) {
     r.end = RunEnd::stopped;
+    r.guard = e.what();
+  } catch (const FileWriteError& e) {
+    r.end = RunEnd::output_failed;
     r.guard = e.what();
   }
   r.steps = sim.steps() - first;

@@ -16,7 +16,10 @@
 
 namespace bubblebed {
 
-enum class RunEnd { finished, interrupted, stopped };
+// stopped: a stability guard (StabilityError); output_failed: a file of
+// the run could not be written (FileWriteError: a full disk, a quota, an
+// I/O error), the last checkpoint as it was.
+enum class RunEnd { finished, interrupted, stopped, output_failed };
 
 class RunObserver {
  public:

@@ -5,6 +5,7 @@
 // is kept unchanged.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +19,8 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "render/series_reader.hpp"
+#include "solver/run/checkpoint.hpp"
 
 using namespace bubblebed;
 namespace fs = std::filesystem;
@@ -194,3 +197,48 @@ TEST_P(Interrupt, SavesTheStateAndRestartContinues) {
 }
 
 INSTANTIATE_TEST_SUITE_P(SigintAndSigterm, Interrupt, ::testing::Values(SIGINT, SIGTERM));
+
+// Issue 13: a disk that fills up mid-run. The run, in a process of its own
+// under a file-size limit of 96 KiB (RLIMIT_FSIZE: every write past it
+// fails, as on a full disk, without privileges), stops when diagnostics.csv
+// reaches it: a clear error naming the file, exit 4; the last checkpoint
+// reads back (checksum included) and both .pvd files are complete XML
+// naming only files that exist; the run continues with --restart.
+TEST(RunCommand, AFullDiskStopsTheRunAndKeepsTheCheckpointAndSeries) {
+  fs::remove_all("small_run");
+  ASSERT_EQ(bubblebed_cli({"pack"}).code, 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const char* argv[] = {BUBBLEBED_APP, "run", "--end_time", "20", "--domain_width", "0.02",
+                          "--particle_count", "100", "--grid_nx", "4", "--pack_file",
+                          "small_run/packed.bbck", "--run_dir", "small_run/run", "--threads", "1",
+                          "--checkpoint_interval", "0.02", "--output_interval", "0.01",
+                          "--frame_interval", "0", nullptr};
+    const rlimit limit{96 * 1024, 96 * 1024};  // the checkpoint: 60 KB
+    setrlimit(RLIMIT_FSIZE, &limit);
+    freopen("/dev/null", "w", stdout);
+    freopen("small_run/full_disk_err.txt", "w", stderr);
+    execv(BUBBLEBED_APP, const_cast<char* const*>(argv));
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  const std::string said = file_bytes("small_run/full_disk_err.txt");
+  ASSERT_TRUE(WIFEXITED(status)) << said;
+  EXPECT_EQ(WEXITSTATUS(status), 4) << said;
+  for (const char* part : {"cannot write diagnostics small_run/run/diagnostics.csv: File too large",
+                           "the last checkpoint small_run/run/checkpoint.bbck is kept"})
+    EXPECT_NE(said.find(part), std::string::npos) << said;
+  const CheckpointInfo kept = read_checkpoint_info("small_run/run/checkpoint.bbck");
+  EXPECT_GT(kept.header.time, 0.0);
+  for (const char* pvd : {"small_run/run/particles.pvd", "small_run/run/fields.pvd"}) {
+    const auto entries = render::read_pvd(pvd);
+    EXPECT_GT(entries.size(), 5u) << pvd;
+    for (const auto& e : entries) EXPECT_TRUE(fs::exists(fs::path("small_run/run") / e.file)) << e.file;
+  }
+  const Outcome more = bubblebed_cli(
+      {"run", "--restart", "--end_time", std::to_string(kept.header.time + 0.01), "--checkpoint_interval", "0.02",
+       "--output_interval", "0.01", "--frame_interval", "0"});
+  EXPECT_EQ(more.code, 0) << more.err;
+}
