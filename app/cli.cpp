@@ -22,6 +22,8 @@
 #include "app/study_command.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/run/packing.hpp"
+#include "solver/run/run_advice.hpp"
+#include "solver/config/startup_report.hpp"
 #include "solver/util/durable_file.hpp"
 #include "solver/util/name_table.hpp"
 
@@ -168,6 +170,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
               "resolved from a case file and options, every parameter included");
   bool resolved = false;
   show_case->add_flag("--resolved", resolved, "print the resolved case");
+  bool check = false;
+  show_case->add_flag("--check", check,
+                      "check the case and print the pre-run advisor (contact time against "
+                      "dem_dt, the overlap of the impacts U implies against the overlap guard, "
+                      "the cell size in d_p, the gas CFL number) without running");
   add_case_options(*show_case, c);
   show_case->fallthrough();
 
@@ -183,7 +190,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     return app.exit(e, out, err) == 0 ? 0 : 2;
   }
   if (analyze->parsed()) return analyze_command(analyze_dir, out, err);
-  if (show_case->parsed() && !resolved) {
+  if (show_case->parsed() && !resolved && !check) {
     out << default_case_toml();
     return 0;
   }
@@ -196,6 +203,13 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   } catch (const UnknownNameError& e) {
     err << "error: " << e.what() << "\n";
     return 2;
+  }
+  if (show_case->parsed() && check) {
+    const Derived d = derive(c);
+    report_derived(c, d, out);
+    report_grid(c, out);
+    report_advice(advise(c, d), out);
+    return 0;
   }
   if (show_case->parsed()) {
     out << to_toml(c);

@@ -19,6 +19,7 @@
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/diagnostics.hpp"
 #include "solver/run/periodic_checkpoint.hpp"
+#include "solver/run/run_advice.hpp"
 #include "solver/run/run_driver.hpp"
 #include "solver/run/simulation.hpp"
 #include "solver/run/stop_request.hpp"
@@ -145,8 +146,8 @@ std::string what_is_kept(const Case& c, const std::string& checkpoint, const cha
   else
     m << "no checkpoint yet (the first is due at t = " << c.checkpoint_interval << " s): "
       << c.run_dir
-      << " keeps diagnostics.csv and the series up to the stop, nothing to continue from (run "
-         "again with --overwrite)";
+      << " keeps what it wrote up to the stop (diagnostics.csv, and the series and frames if "
+         "any), nothing to continue from (run again with --overwrite)";
   return m.str();
 }
 
@@ -250,6 +251,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   const ModuleParameters m = module_parameters(c);
   report_derived(c, m.derived, out);
   report_grid(c, out);
+  report_advice(advise(c, m.derived), out);
 
   Simulation sim(c, m, initial_particles(c, m, restart, checkpoint, out, err));
   if (restart) {

@@ -35,6 +35,7 @@ add_library(bubblebed_solver STATIC
   run/guards.cpp
   run/module_parameters.cpp
   run/packing.cpp
+  run/run_advice.cpp
   run/run_driver.cpp
   run/stop_request.cpp
   run/simulation.cpp

@@ -24,7 +24,10 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("particle_count", c.particle_count, "number of particles N [-]");
   f("particle_diameter", c.particle_diameter, "particle diameter d_p [m], > 0");
   f("particle_density", c.particle_density, "particle density rho_p [kg/m3], > 0");
-  f("spring_stiffness", c.spring_stiffness, "normal spring stiffness k_n [N/m], > 0");
+  f("spring_stiffness", c.spring_stiffness,
+    "normal spring stiffness k_n [N/m], > 0 (the paper's 200 N/m is soft: a collision faster "
+    "than 2.2 m/s overlaps by more than 10% of d_p and stops the run, the overlap guard; "
+    "`bubblebed case --check` estimates a case's impacts and suggests k_n with dem_dt)");
   f("restitution", c.restitution, "restitution coefficient e [-], in (0, 1]");
   f("friction", c.friction, "Coulomb friction coefficient f [-], >= 0");
   f("tangential_stiffness_ratio", c.tangential_stiffness_ratio,
@@ -47,7 +50,9 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("neighbour_skin", c.neighbour_skin, "Verlet list skin [d_p], > 0");
   f("gas_density", c.gas_density, "gas density rho_g [kg/m3]");
   f("gas_viscosity", c.gas_viscosity, "gas dynamic viscosity mu_g [Pa s]");
-  f("inlet_velocity", c.inlet_velocity, "superficial inlet velocity U [m/s]");
+  f("inlet_velocity", c.inlet_velocity,
+    "superficial inlet velocity U [m/s] (past about 1.5 m/s the paper's soft spring lets "
+    "collisions overlap past the overlap guard: see spring_stiffness)");
   f("grid_nx", c.grid_nx, "gas cells across the bed [-], >= 3, dx >= d_p");
   f("grid_ny", c.grid_ny, "gas cells up the bed [-], >= 3, dy >= d_p");
   f("domain_depth", c.domain_depth, "depth of the 2D bed [d_p], > 0");

@@ -47,6 +47,17 @@ inline double contact_time(double kn, double eta_n, double m_eff) {
   return M_PI / std::sqrt(kn / m_eff - w * w);
 }
 
+// The deepest overlap of a linear spring-dashpot contact struck at normal
+// speed v [m/s]: the damped oscillation m d'' + eta d' + k d = 0 from
+// d = 0, d' = v is d = (v / w_d) exp(-zeta w0 t) sin(w_d t), deepest where
+// tan(w_d t) = sqrt(1 - zeta^2) / zeta:
+//   d_max = (v / w0) exp(-zeta / sqrt(1 - zeta^2) atan(sqrt(1 - zeta^2) / zeta)),
+// w0 = sqrt(k / m), zeta = eta / (2 sqrt(k m)); v / w0 undamped. m, m.
+inline double peak_overlap(double kn, double eta_n, double m_eff, double v) {
+  const double zeta = eta_n / (2.0 * std::sqrt(m_eff * kn)), s = std::sqrt(1.0 - zeta * zeta);
+  return v * std::sqrt(m_eff / kn) * std::exp(-zeta / s * std::atan2(s, zeta));
+}
+
 inline SpringDashpot make_spring_dashpot(double kn, double e, double m_eff, double kt_ratio,
                                          double eta_t_ratio, double friction) {
   const double eta_n = normal_damping(kn, e, m_eff);

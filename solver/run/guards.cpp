@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "solver/config/derived.hpp"
+
 namespace bubblebed {
 
 std::string guard_failure(const Case& c, const Particles& p, const Dem& dem, const GasSolver& gas,
@@ -60,6 +62,18 @@ std::string guard_failure(const Case& c, const Particles& p, const Dem& dem, con
     std::ostringstream m;
     m << "particle overlap " << 100.0 * overlap << "% of d_p above " << 100 * kMaxOverlapFraction
       << "%";
+    if (std::isfinite(overlap)) {
+      // the remedy: the overlap goes as 1/sqrt(k_n) at a fixed e, so does t_c
+      const Derived d = derive(c);
+      const double ratio = overlap / (0.5 * kMaxOverlapFraction);
+      m.precision(3);
+      m << " (the spring, spring_stiffness " << c.spring_stiffness
+        << " N/m, is soft for these impacts: spring_stiffness " << c.spring_stiffness * ratio * ratio
+        << " N/m with dem_dt <= "
+        << 0.1 * std::min(d.contact_time_pair, d.contact_time_wall) / ratio
+        << " s would hold them at " << 50 * kMaxOverlapFraction
+        << "%, another bed than the paper's; `bubblebed case --check` estimates it before a run)";
+    }
     return m.str();
   }
   return std::string();

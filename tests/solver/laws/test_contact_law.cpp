@@ -106,3 +106,36 @@ TEST(ContactLaw, ForceSigns) {
   xi = 0.0;
   EXPECT_GT(contact_force(law, delta, 0.0, -1e-3, dt, xi).ft, 0.0);
 }
+
+// Issue 13: the deepest overlap of a struck contact, peak_overlap, against
+// (a) hand values for the default pair (m_eff = 1.1103e-6 kg, k_n = 200
+// N/m, e = 0.9: zeta = 0.033518, w0 = sqrt(k/m) = 13421.13 rad/s, the
+// damping factor exp(-zeta/sqrt(1-zeta^2) atan(sqrt(1-zeta^2)/zeta)) =
+// 0.949751, so 1 m/s gives 0.949751 / 13421.13 = 7.07653e-5 m = 4.580% of
+// d_p) and the wall (m_eff = m: 1.000773e-4 m); (b) v sqrt(m/k) undamped;
+// (c) the oscillator m d'' + eta d' + k d = 0 integrated by RK4 at a
+// hundred-thousandth of the contact time, for e = 0.9 and 0.5.
+TEST(ContactLaw, PeakOverlapOfAStruckContact) {
+  const double eta_pair = normal_damping(kKn, 0.9, kPairMass);
+  EXPECT_NEAR(peak_overlap(kKn, eta_pair, kPairMass, 1.0), 7.07653e-5, 1e-9);
+  EXPECT_NEAR(peak_overlap(kKn, eta_pair, kPairMass, 1.0) / 1.545e-3, 0.04580, 1e-5);
+  EXPECT_NEAR(peak_overlap(kKn, normal_damping(kKn, 0.9, kMass), kMass, 1.0), 1.000773e-4, 1e-9);
+  EXPECT_NEAR(peak_overlap(kKn, 0.0, kPairMass, 2.0), 2.0 * std::sqrt(kPairMass / kKn), 1e-15);
+  for (double e : {0.9, 0.5}) {
+    const double eta = normal_damping(kKn, e, kPairMass), v0 = 1.3;
+    const double dt = contact_time(kKn, eta, kPairMass) * 1e-5;
+    const auto accel = [&](double d, double v) { return -(kKn * d + eta * v) / kPairMass; };
+    double d = 0.0, v = v0, deepest = 0.0;
+    while (v > 0.0) {
+      const double k1d = v, k1v = accel(d, v);
+      const double k2d = v + 0.5 * dt * k1v, k2v = accel(d + 0.5 * dt * k1d, v + 0.5 * dt * k1v);
+      const double k3d = v + 0.5 * dt * k2v, k3v = accel(d + 0.5 * dt * k2d, v + 0.5 * dt * k2v);
+      const double k4d = v + dt * k3v, k4v = accel(d + dt * k3d, v + dt * k3v);
+      d += dt / 6.0 * (k1d + 2.0 * k2d + 2.0 * k3d + k4d);
+      v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+      deepest = std::max(deepest, d);
+    }
+    // the sampled maximum misses the peak by at most v dt, v ~ 0 there
+    EXPECT_NEAR(peak_overlap(kKn, eta, kPairMass, v0), deepest, 1e-6 * deepest) << "e = " << e;
+  }
+}

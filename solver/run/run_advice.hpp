@@ -1,0 +1,51 @@
+// The pre-run advisor (issue 13): from the case alone, before a run (at the
+// start of `bubblebed run`, and `bubblebed case --check`), the numbers that
+// say whether the guards will stop it:
+//  - the contact time t_c against the DEM substep (the DEM needs
+//    t_c / dt >= 10: the validation refuses less);
+//  - the deepest overlap (contact_law.hpp, peak_overlap) of a pair struck
+//    at kImpactSpeedPerU x U and of a particle striking a wall at that speed,
+//    against the overlap guard (kMaxOverlapFraction), and the speeds at
+//    which the guard is reached;
+//  - the gas cell size in d_p;
+//  - the gas CFL number at the interstitial speed U / eps_mf.
+// A warning for each limit the estimate crosses (the pair overlap, the one
+// kImpactSpeedPerU was measured with; the CFL number), with a remedy.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "solver/config/case.hpp"
+#include "solver/config/derived.hpp"
+
+namespace bubblebed {
+
+// The fastest impacts of a bubbling bed, relative speed over U [choice,
+// measured]: the deepest overlap over 8 s of the default bed (issue 12's
+// long runs, two seeds) was 5.6-6.3% of d_p, the pair overlap at 1.3-1.5 U;
+// the overlap guard stopped U = 1.5 m/s (lambda 0.5) at 10.4%, the pair
+// overlap at 1.5 U. The stability map of issue 13 is to replace it.
+constexpr double kImpactSpeedPerU = 1.5;
+// The gas CFL number above which the advisor warns (the guard stops at 1).
+constexpr double kAdvisedCfl = 0.5;
+
+struct RunAdvice {
+  double contact_time;                  // s, the shorter of pair and wall
+  double dem_substep;                   // s
+  double impact_speed;                  // m/s, kImpactSpeedPerU U
+  double pair_overlap, wall_overlap;    // d_p, at impact_speed
+  double pair_guard_speed, wall_guard_speed;  // m/s where the overlap reaches the guard
+  double cell_x, cell_y;                // d_p
+  double gas_speed;                     // m/s, U / eps_mf
+  double cfl;                           // gas_speed cfd_dt / min(dx, dy)
+  double stiffness_for_half_guard;      // N/m: pair overlap at impact_speed = half the guard
+  double dem_dt_for_that;               // s: t_c / 10 of that stiffness
+  std::vector<std::string> warnings;
+};
+
+RunAdvice advise(const Case& c, const Derived& d);
+void report_advice(const RunAdvice& a, std::ostream& out);
+
+}  // namespace bubblebed
