@@ -11,6 +11,7 @@ add_library(bubblebed_cli STATIC
   bench_command.cpp
   case_file.cpp
   case_options.cpp
+  child_runs.cpp
   cli.cpp
   pack_command.cpp
   render_command.cpp
@@ -22,6 +23,8 @@ add_library(bubblebed_cli STATIC
   run_statistics.cpp
   study_output.cpp
   study_command.cpp
+  stress_map.cpp
+  stress_outputs.cpp
 )
 # generated headers ("app/default_case.hpp") from the build tree
 target_include_directories(bubblebed_cli PUBLIC ${PROJECT_SOURCE_DIR}

@@ -20,6 +20,7 @@
 #include "app/accuracy_ladder.hpp"
 #include "app/accuracy_study.hpp"
 #include "app/study_command.hpp"
+#include "app/stress_map.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/run/packing.hpp"
 #include "solver/run/run_advice.hpp"
@@ -165,6 +166,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   study_accuracy->add_option("--reference", accuracy.reference,
                              "the row the long runs are compared with")
       ->capture_default_str();
+  StressOptions stress_options;
+  CLI::App* stress = add_stress_subcommand(app, c, stress_options);
   auto* show_case = app.add_subcommand(
       "case", "print the built-in default case file (TOML), or with --resolved the case "
               "resolved from a case file and options, every parameter included");
@@ -238,6 +241,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     if (study_fluidization->parsed())
       return study_fluidization_command(c, fluidization_steps, out, err);
     if (study_accuracy->parsed()) return study_accuracy_command(c, accuracy, out, err);
+    if (stress->parsed()) return stress_command(c, stress_options, out, err);
   } catch (const CaseError& e) {
     err << "error: " << e.what() << "\n";
     return 2;

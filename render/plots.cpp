@@ -21,6 +21,7 @@
 #include <vtkRenderer.h>
 #include <vtkStringArray.h>
 #include <vtkTable.h>
+#include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 #include "render/offscreen_window.hpp"
@@ -57,13 +58,13 @@ void add_series(vtkChartXY* chart, const Series& s, int index, bool log_y) {
   const bool markers = s.style == LineStyle::markers;
   vtkPlot* plot = chart->AddPlot(markers ? vtkChart::POINTS : vtkChart::LINE);
   plot->SetInputData(table_of(s, log_y), 0, 1);
-  const unsigned char* c = kPalette[index % kPaletteSize];
+  const unsigned char* c = kPalette[(s.colour >= 0 ? s.colour : index) % kPaletteSize];
   plot->SetColor(c[0], c[1], c[2], 255);
   plot->SetWidth(markers ? 1.0f : 2.5f);
   if (markers) {
     auto* points = vtkPlotPoints::SafeDownCast(plot);
     points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-    points->SetMarkerSize(7.0f);
+    points->SetMarkerSize(s.marker_size);
   }
   if (s.style == LineStyle::dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
   if (s.style == LineStyle::dotted) plot->GetPen()->SetLineType(vtkPen::DOT_LINE);
@@ -187,6 +188,51 @@ void plot_scatter(const std::string& path, const std::string& title, const std::
                   const std::string& y_label, const std::vector<Series>& series, bool log_y,
                   int width, int height) {
   draw_chart(path, title, x_label, y_label, series, width, height, log_y, true);
+}
+
+void plot_scatter_panels(const std::string& path, const std::string& title,
+                         const std::string& x_label, const std::string& y_label,
+                         const std::vector<Panel>& panels, int panel_width, int height) {
+  std::vector<Series> all;
+  for (const Panel& p : panels)
+    for (const Series& s : p.series) all.push_back(s);
+  check(all, false);
+  const int n = static_cast<int>(panels.size()), width = n * panel_width, top = 40;
+  OffscreenWindow window(width, height);
+  vtkNew<vtkContextActor> actor;
+  std::vector<vtkSmartPointer<vtkChartXY>> charts;
+  for (int k = 0; k < n; ++k) {
+    auto chart = vtkSmartPointer<vtkChartXY>::New();
+    chart->SetAutoSize(false);
+    chart->SetSize(vtkRectf(k * panel_width, 0, panel_width, height - top));
+    chart->SetTitle(panels[k].title);
+    style_text(chart->GetTitleProperties(), 18);
+    style_axis(chart->GetAxis(vtkAxis::BOTTOM), x_label);
+    style_axis(chart->GetAxis(vtkAxis::LEFT), k == 0 ? y_label : "");
+    padded_range(chart->GetAxis(vtkAxis::BOTTOM), all, true, 0.08);
+    padded_range(chart->GetAxis(vtkAxis::LEFT), all, false, 0.12);
+    for (std::size_t i = 0; i < panels[k].series.size(); ++i)
+      add_series(chart, panels[k].series[i], static_cast<int>(i), false);
+    chart->SetShowLegend(k == 0);
+    style_text(chart->GetLegend()->GetLabelProperties(), 14);
+    chart->GetLegend()->SetInline(true);
+    actor->GetScene()->AddItem(chart);
+    charts.push_back(chart);
+  }
+  vtkNew<vtkTextActor> heading;
+  heading->SetInput(title.c_str());
+  style_text(heading->GetTextProperty(), 22);
+  heading->GetTextProperty()->SetJustificationToCentered();
+  heading->SetPosition(0.5 * width, height - top + 8);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  renderer->AddActor(actor);
+  renderer->AddActor2D(heading);
+  window.window()->AddRenderer(renderer);
+  window.render();
+  std::vector<std::uint8_t> rgb;
+  window.read_rgb(rgb);
+  write_png(path, rgb, width, height, 6);
 }
 
 void plot_spectrum(const std::string& path, const std::string& title,

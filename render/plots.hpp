@@ -19,6 +19,8 @@ struct Series {
   std::string name;
   std::vector<double> x, y;
   LineStyle style = LineStyle::solid;
+  int colour = -1;  // index into the palette (Okabe-Ito, 7 colours); -1: by order
+  float marker_size = 7.0f;  // px, LineStyle::markers
 };
 
 // Throws std::invalid_argument for no series or x, y of different sizes.
@@ -33,6 +35,18 @@ void plot_lines(const std::string& path, const std::string& title, const std::st
 void plot_scatter(const std::string& path, const std::string& title, const std::string& x_label,
                   const std::string& y_label, const std::vector<Series>& series, bool log_y,
                   int width = 1000, int height = 600);
+
+// Scatter panels side by side with shared axis titles and one legend (in
+// the first panel): a map of outcomes, say, one panel per time step. The
+// axes of every panel span all the panels' points, padded.
+struct Panel {
+  std::string title;
+  std::vector<Series> series;  // may be empty (the panel shows its axes)
+};
+void plot_scatter_panels(const std::string& path, const std::string& title,
+                         const std::string& x_label, const std::string& y_label,
+                         const std::vector<Panel>& panels, int panel_width = 420,
+                         int height = 520);
 
 // plot_lines with x = frequency [Hz] and a logarithmic y axis (power > 0).
 void plot_spectrum(const std::string& path, const std::string& title,
