@@ -11,6 +11,7 @@
 
 #include "app/pack_command.hpp"
 #include "app/progress.hpp"
+#include "app/resident_memory.hpp"
 #include "app/restart_case.hpp"
 #include "app/run_lock.hpp"
 #include "app/run_snapshot.hpp"
@@ -81,9 +82,10 @@ class ProgressObserver : public RunObserver {
     const double rate = (sim.steps() - first_) / progress_.elapsed();
     char line[200];
     std::snprintf(line, sizeof line,
-                  "run: t = %.3f / %.3f s  %.0f steps/s  %.1f s wall per simulated s  ETA %.0f s",
+                  "run: t = %.3f / %.3f s  %.0f steps/s  %.1f s wall per simulated s  ETA %.0f s  "
+                  "%.0f MiB",
                   sim.time(), case_.end_time, rate, 1.0 / (rate * case_.cfd_dt),
-                  (end_ - sim.steps()) / rate);
+                  (end_ - sim.steps()) / rate, resident_mib());
     err_ << line << std::endl;
   }
 
@@ -120,7 +122,8 @@ void report_output(const render::OutputStats& s, double wall, std::ostream& out)
   for (const auto& n : s.notes) out << "output: " << n << "\n";
 }
 
-void write_summary(const Case& c, const RunResult& r, std::ostream& out) {
+void write_summary(const Case& c, const RunResult& r, double resident_start_mib,
+                   std::ostream& out) {
   const double sim = r.steps * c.cfd_dt, wall = r.wall_s;
   const StepTimes& t = r.time;
   char line[512];
@@ -129,9 +132,14 @@ void write_summary(const Case& c, const RunResult& r, std::ostream& out) {
                 "(DEM %.1f, local porosity %.1f, grid porosity+drag %.1f, gas %.1f, other %.1f)\n",
                 sim, wall, wall / sim, t.dem / sim, t.local_porosity / sim, t.grid_porosity / sim,
                 t.gas / sim, (wall - t.sum()) / sim);
-  out << line;
+  char memory[200];
+  std::snprintf(memory, sizeof memory,
+                "run: resident memory %.1f MiB at the start of the loop, %.1f MiB at its end "
+                "(peak %.1f MiB)\n",
+                resident_start_mib, resident_mib(), resident_mib("VmHWM"));
+  out << line << memory;
   std::ofstream f(fs::path(c.run_dir) / "summary.txt", std::ios::app);
-  f << line;
+  f << line << memory;
   f.flush();
   if (!f) throw FileWriteError("cannot write " + (fs::path(c.run_dir) / "summary.txt").string());
 }
@@ -267,6 +275,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
                                  end);
   ProgressObserver progress(c, sim.steps(), end, err);
   const SignalStop stop;
+  const double resident_start_mib = resident_mib();
   const RunResult r = run_until(sim, end, {&diag, &output, &checkpoints, &progress}, &stop);
   const int code = report_end(c, r, sim, checkpoint, err);
   try {
@@ -278,7 +287,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   }
   if (code != 0) return code;
   if (r.steps > 0)
-    write_summary(c, r, out);
+    write_summary(c, r, resident_start_mib, out);
   else
     out << "run: already at t = " << sim.time() << " s >= end_time = " << c.end_time << " s\n";
   out << "run: wrote " << diagnostics << ", " << checkpoint << "\n";
