@@ -1,5 +1,9 @@
 #include "app/case_options.hpp"
 
+#include <cerrno>
+#include <cstdlib>
+#include <type_traits>
+
 #include "app/default_case.hpp"
 #include "render/output_fields.hpp"
 #include "render/scenes.hpp"
@@ -28,14 +32,30 @@ const CLI::Validator kNotEmpty(
     },
     "", "not empty");
 
+// An unsigned key (pack_seed) takes the digits of a number that fits:
+// CLI11 wrapped -1 to 2^64 - 1 and clamped 1e20 to it (issue 13's probe).
+const CLI::Validator kUnsigned(
+    [](std::string& value) {
+      errno = 0;
+      char* end = nullptr;
+      const bool digits = !value.empty() && value.find_first_not_of("0123456789") == std::string::npos;
+      if (digits) std::strtoull(value.c_str(), &end, 10);
+      return digits && errno == 0 ? std::string()
+                                  : "\"" + value + "\" is not an integer in [0, 2^64 - 1]";
+    },
+    "", "unsigned");
+
 }  // namespace
 
 void add_case_options(CLI::App& app, Case& c) {
   for_each_case_field(c, [&](const char* name, auto& field, const auto& help) {
-    app.add_option(std::string("--") + name, field, std::string(help) + render_names(name))
-        ->capture_default_str()
-        ->check(kNotEmpty)
-        ->group("Case");
+    using T = std::decay_t<decltype(field)>;
+    CLI::Option* o =
+        app.add_option(std::string("--") + name, field, std::string(help) + render_names(name))
+            ->capture_default_str()
+            ->check(kNotEmpty)
+            ->group("Case");
+    if constexpr (std::is_integral_v<T> && std::is_unsigned_v<T>) o->check(kUnsigned);
   });
 }
 

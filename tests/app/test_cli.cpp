@@ -105,6 +105,16 @@ TEST(CliErrors, AnEmptyValueOfAnyKeyIsAnErrorNamingTheKey) {
   EXPECT_GT(keys, 50);  // every key of the case (59 today)
 }
 
+// Issue 13's probe of malformed files (scripts/bad_inputs.sh): an unsigned
+// key wrapped -1 to 2^64 - 1 and clamped 1e20 to it, silently.
+TEST(CliErrors, AnUnsignedKeyRefusesANegativeOrTooLargeNumber) {
+  expect_error({"case", "--resolved", "--pack_seed", "-1"}, {"--pack_seed", "\"-1\" is not an integer in [0, 2^64 - 1]"});
+  expect_error({"case", "--resolved", "--pack_seed", "99999999999999999999"},
+               {"--pack_seed", "is not an integer in [0, 2^64 - 1]"});
+  expect_error({"case", "--resolved", "--pack_seed", "1.5"}, {"--pack_seed"});
+  EXPECT_EQ(run({"case", "--resolved", "--pack_seed", "18446744073709551615"}).code, 0);
+}
+
 // Issue 13: a limit is finite; inf would be "never give up".
 TEST(CliErrors, AnInfiniteOrNanPackingLimitIsRefused) {
   expect_error({"pack", "--pack_max_time", "inf"}, {"pack_max_time = inf", "> pack_min_time and finite"});
