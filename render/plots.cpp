@@ -133,7 +133,9 @@ void padded_range(vtkAxis* axis, const std::vector<Series>& series, bool x, doub
       lo = std::min(lo, v);
       hi = std::max(hi, v);
     }
-  const double span = std::max(hi - lo, 1e-12 + 1e-6 * std::abs(hi));
+  // all points at one value: a span of half its size (charts draw in
+  // float: a span of 1e-6 of the value draws nothing)
+  const double span = hi - lo > 1e-6 * std::abs(hi) ? hi - lo : 0.5 * std::max(std::abs(hi), 1e-12);
   axis->SetBehavior(vtkAxis::FIXED);
   axis->SetRange(from_zero ? 0.0 : lo - pad * span, hi + pad * span);
 }
