@@ -17,6 +17,7 @@
 #include "app/study_output.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/config/derived.hpp"
+#include "solver/coupling/coupling_scheme.hpp"
 #include "solver/run/module_parameters.hpp"
 
 namespace bubblebed {
@@ -44,12 +45,13 @@ std::vector<double> dem_dt_values(const Case& c, const std::string& list) {
   return v;
 }
 
-std::vector<std::string> names_of_list(const std::string& option, const std::string& list) {
+// Names of the coupling-scheme table (coupling_scheme.hpp), comma-separated.
+std::vector<std::string> scheme_names(const std::string& list) {
   std::vector<std::string> v;
   std::stringstream words(list);
   for (std::string w; std::getline(words, w, ',');) {
-    if (w != "decoupled" && w != "coupled")
-      throw std::invalid_argument(option + ": \"" + w + "\" is not a scheme (decoupled, coupled)");
+    if (!find_name(kCouplingSchemes, w))
+      throw std::invalid_argument(unknown_name_message(kCouplingSchemes, "--schemes", w));
     v.push_back(w);
   }
   return v;
@@ -77,7 +79,7 @@ std::vector<StressPoint> stress_points(const Case& c, const StressOptions& o) {
       if (q.name() == p.name()) return;
     points.push_back(p);
   };
-  for (const std::string& scheme : names_of_list("--schemes", o.schemes)) {
+  for (const std::string& scheme : scheme_names(o.schemes)) {
     const std::vector<double> ls =
         scheme == "decoupled" ? lambdas : std::vector<double>{c.kernel_lambda};
     for (double f : factors)

@@ -8,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "analysis/csv_table.hpp"
 #include "app/study_output.hpp"
 #include "render/plots.hpp"
 
@@ -28,32 +29,20 @@ constexpr Kind kKinds[] = {{"finished", 2, false},   {"overlap", 3, false},
                            {"refused", 0, false},    {"crash", 1, true},
                            {"hang", 1, true},        {"unexplained", 1, true}};
 
-// The column of `name` in a CSV header line, -1 if absent.
-int column_of(const std::string& header, const std::string& name) {
-  std::stringstream cells(header);
-  int k = 0;
-  for (std::string cell; std::getline(cells, cell, ','); ++k)
-    if (cell == name) return k;
-  return -1;
-}
-
 }  // namespace
 
 void run_extremes(const fs::path& diagnostics, StressOutcome& s) {
   std::ifstream in(diagnostics);
-  std::string line;
-  if (!std::getline(in, line)) return;
-  const int ke = column_of(line, "kinetic_energy_J"), ov = column_of(line, "max_overlap_dp");
-  while (std::getline(in, line)) {
-    std::stringstream cells(line);
-    int k = 0;
-    for (std::string cell; std::getline(cells, cell, ','); ++k) {
-      const double v = std::strtod(cell.c_str(), nullptr);
-      // NaN is never > -1: a NaN row turns the extreme into NaN below
-      if (k == ke) s.max_kinetic_energy_j = std::isnan(v) ? v : std::max(s.max_kinetic_energy_j, v);
-      if (k == ov) s.max_overlap_dp = std::isnan(v) ? v : std::max(s.max_overlap_dp, v);
-    }
-  }
+  const CsvTable t = read_csv(in, diagnostics.string());
+  // a NaN anywhere makes the extreme NaN (a diverged run is not bounded)
+  const auto largest = [&](const char* name) {
+    double m = -1.0;
+    if (const std::vector<double>* c = t.find(name))
+      for (double v : *c) m = std::isnan(v) || std::isnan(m) ? std::nan("") : std::max(m, v);
+    return m;
+  };
+  s.max_kinetic_energy_j = largest("kinetic_energy_J");
+  s.max_overlap_dp = largest("max_overlap_dp");
 }
 
 void write_outcome(const fs::path& file, const StressOutcome& s) {

@@ -108,6 +108,17 @@ void log_ticks(vtkAxis* axis, const std::vector<Series>& series, double pad = 0.
   axis->SetRange(lo, hi);
 }
 
+// The renderer on white in the window, read back and written as a PNG.
+void render_png(OffscreenWindow& window, vtkRenderer* renderer, const std::string& path,
+                int width, int height) {
+  renderer->SetBackground(1.0, 1.0, 1.0);
+  window.window()->AddRenderer(renderer);
+  window.render();
+  std::vector<std::uint8_t> rgb;
+  window.read_rgb(rgb);
+  write_png(path, rgb, width, height, 6);
+}
+
 void check(const std::vector<Series>& series, bool log_y) {
   if (series.empty()) throw std::invalid_argument("plot: no series");
   for (const Series& s : series) {
@@ -171,13 +182,8 @@ void draw_chart(const std::string& path, const std::string& title, const std::st
   vtkNew<vtkContextActor> actor;
   actor->GetScene()->AddItem(chart);
   vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->AddActor(actor);
-  window.window()->AddRenderer(renderer);
-  window.render();
-  std::vector<std::uint8_t> rgb;
-  window.read_rgb(rgb);
-  write_png(path, rgb, width, height, 6);
+  render_png(window, renderer, path, width, height);
 }
 
 void plot_lines(const std::string& path, const std::string& title, const std::string& x_label,
@@ -202,7 +208,6 @@ void plot_scatter_panels(const std::string& path, const std::string& title,
   const int n = static_cast<int>(panels.size()), width = n * panel_width, top = 40;
   OffscreenWindow window(width, height);
   vtkNew<vtkContextActor> actor;
-  std::vector<vtkSmartPointer<vtkChartXY>> charts;
   for (int k = 0; k < n; ++k) {
     auto chart = vtkSmartPointer<vtkChartXY>::New();
     chart->SetAutoSize(false);
@@ -219,7 +224,6 @@ void plot_scatter_panels(const std::string& path, const std::string& title,
     style_text(chart->GetLegend()->GetLabelProperties(), 14);
     chart->GetLegend()->SetInline(true);
     actor->GetScene()->AddItem(chart);
-    charts.push_back(chart);
   }
   vtkNew<vtkTextActor> heading;
   heading->SetInput(title.c_str());
@@ -227,14 +231,9 @@ void plot_scatter_panels(const std::string& path, const std::string& title,
   heading->GetTextProperty()->SetJustificationToCentered();
   heading->SetPosition(0.5 * width, height - top + 8);
   vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(1.0, 1.0, 1.0);
   renderer->AddActor(actor);
   renderer->AddActor2D(heading);
-  window.window()->AddRenderer(renderer);
-  window.render();
-  std::vector<std::uint8_t> rgb;
-  window.read_rgb(rgb);
-  write_png(path, rgb, width, height, 6);
+  render_png(window, renderer, path, width, height);
 }
 
 void plot_spectrum(const std::string& path, const std::string& title,

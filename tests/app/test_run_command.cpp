@@ -50,6 +50,34 @@ std::string file_bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+// `bubblebed run` of the small bed with `extra` options, in a process of
+// its own (a fork of this multi-threaded test process could not safely
+// start OpenMP or Mesa threads), stderr to `err_file`; file_size_limit > 0
+// sets RLIMIT_FSIZE in the child.
+pid_t spawn_small_run(const std::vector<std::string>& extra, const char* err_file,
+                      rlim_t file_size_limit = 0) {
+  std::vector<std::string> args = {BUBBLEBED_APP, "run", "--domain_width", "0.02",
+                                   "--particle_count", "100", "--grid_nx", "4", "--pack_file",
+                                   "small_run/packed.bbck", "--run_dir", "small_run/run",
+                                   "--threads", "1"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t child = fork();
+  if (child == 0) {
+    if (file_size_limit > 0) {
+      const rlimit limit{file_size_limit, file_size_limit};
+      setrlimit(RLIMIT_FSIZE, &limit);
+    }
+    freopen("/dev/null", "w", stdout);
+    freopen(err_file, "w", stderr);
+    execv(BUBBLEBED_APP, argv.data());
+    _exit(127);
+  }
+  return child;
+}
+
 }  // namespace
 
 TEST(RunCommand, WritesTheRunDirectoryRestartsAndGuardsStopIt) {
@@ -161,20 +189,8 @@ class Interrupt : public ::testing::TestWithParam<int> {};
 TEST_P(Interrupt, SavesTheStateAndRestartContinues) {
   fs::remove_all("small_run");
   ASSERT_EQ(bubblebed_cli({"pack"}).code, 0);
-  // the app in a process of its own (a fork of this multi-threaded test
-  // process could not safely start OpenMP or Mesa threads)
-  const pid_t child = fork();
+  const pid_t child = spawn_small_run({"--end_time", "100"}, "/dev/null");
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    const char* argv[] = {BUBBLEBED_APP, "run", "--end_time", "100", "--domain_width", "0.02",
-                          "--particle_count", "100", "--grid_nx", "4", "--pack_file",
-                          "small_run/packed.bbck", "--run_dir", "small_run/run", "--threads", "1",
-                          nullptr};
-    freopen("/dev/null", "w", stdout);
-    freopen("/dev/null", "w", stderr);
-    execv(BUBBLEBED_APP, const_cast<char* const*>(argv));
-    _exit(127);
-  }
   // let it run a while, try a second run beside it, then interrupt it
   for (int k = 0; k < 100 && !fs::exists("small_run/run/diagnostics.csv"); ++k) usleep(50000);
   usleep(500000);
@@ -207,21 +223,11 @@ INSTANTIATE_TEST_SUITE_P(SigintAndSigterm, Interrupt, ::testing::Values(SIGINT, 
 TEST(RunCommand, AFullDiskStopsTheRunAndKeepsTheCheckpointAndSeries) {
   fs::remove_all("small_run");
   ASSERT_EQ(bubblebed_cli({"pack"}).code, 0);
-  const pid_t child = fork();
+  const pid_t child = spawn_small_run({"--end_time", "20", "--checkpoint_interval", "0.02",
+                                       "--output_interval", "0.01", "--frame_interval", "0"},
+                                      "small_run/full_disk_err.txt",
+                                      96 * 1024);  // the checkpoint: 60 KB
   ASSERT_GE(child, 0);
-  if (child == 0) {
-    const char* argv[] = {BUBBLEBED_APP, "run", "--end_time", "20", "--domain_width", "0.02",
-                          "--particle_count", "100", "--grid_nx", "4", "--pack_file",
-                          "small_run/packed.bbck", "--run_dir", "small_run/run", "--threads", "1",
-                          "--checkpoint_interval", "0.02", "--output_interval", "0.01",
-                          "--frame_interval", "0", nullptr};
-    const rlimit limit{96 * 1024, 96 * 1024};  // the checkpoint: 60 KB
-    setrlimit(RLIMIT_FSIZE, &limit);
-    freopen("/dev/null", "w", stdout);
-    freopen("small_run/full_disk_err.txt", "w", stderr);
-    execv(BUBBLEBED_APP, const_cast<char* const*>(argv));
-    _exit(127);
-  }
   int status = 0;
   waitpid(child, &status, 0);
   const std::string said = file_bytes("small_run/full_disk_err.txt");
