@@ -33,14 +33,22 @@ std::string StressPoint::name() const {
 namespace {
 
 // "0.5,1,max": factors of the case's dem_dt; max: the largest it allows,
-// t_c / 10 (the validation's limit).
-std::vector<double> dem_dt_values(const Case& c, const std::string& list) {
-  std::vector<double> v;
+// t_c / 10 (the validation's limit), as the substep itself: at the cfd_dt
+// that is the largest multiple of it not above the case's (at the case's
+// cfd_dt the substep is cfd_dt / ceil(cfd_dt / dem_dt), below the limit).
+struct DemStep {
+  double dem_dt, cfd_dt;
+};
+std::vector<DemStep> dem_steps(const Case& c, const std::string& list) {
+  std::vector<DemStep> v;
   std::stringstream words(list);
   const Derived d = derive(c);
+  const double largest = std::min(d.contact_time_pair, d.contact_time_wall) / 10.0;
+  const double multiple = std::floor(c.cfd_dt / largest);  // 0: one substep of cfd_dt
   for (std::string w; std::getline(words, w, ',');)
-    v.push_back(w == "max" ? std::min(d.contact_time_pair, d.contact_time_wall) / 10.0
-                           : c.dem_dt * parse_numbers("--dem_dt_factors", w).at(0));
+    v.push_back(w != "max" ? DemStep{c.dem_dt * parse_numbers("--dem_dt_factors", w).at(0), c.cfd_dt}
+                : multiple >= 1.0 ? DemStep{largest, multiple * largest}
+                                  : DemStep{largest, c.cfd_dt});
   if (v.empty()) throw std::invalid_argument("--dem_dt_factors is empty");
   return v;
 }
@@ -72,7 +80,7 @@ std::vector<StressPoint> stress_points(const Case& c, const StressOptions& o) {
   const auto us = parse_numbers("--velocities", o.velocities);
   const auto lambdas = parse_numbers("--lambdas", o.lambdas);
   const auto factors = parse_numbers("--cfd_dt_factors", o.cfd_dt_factors);
-  const auto dems = dem_dt_values(c, o.dem_dt_factors);
+  const auto dems = dem_steps(c, o.dem_dt_factors);
   std::vector<StressPoint> points;
   const auto add = [&](const StressPoint& p) {
     for (const StressPoint& q : points)
@@ -85,8 +93,8 @@ std::vector<StressPoint> stress_points(const Case& c, const StressOptions& o) {
     for (double f : factors)
       for (double l : ls)
         for (double u : us) add({scheme, u, l, f * c.cfd_dt, c.dem_dt});
-    for (double dem : dems)
-      for (double u : us) add({scheme, u, c.kernel_lambda, c.cfd_dt, dem});
+    for (const DemStep& dem : dems)
+      for (double u : us) add({scheme, u, c.kernel_lambda, dem.cfd_dt, dem.dem_dt});
   }
   return points;
 }
@@ -204,7 +212,7 @@ CLI::App* add_stress_subcommand(CLI::App& app, Case& c, StressOptions& o) {
   s->add_option("--cfd_dt_factors", o.cfd_dt_factors, "cfd_dt as multiples of the case's")
       ->capture_default_str();
   s->add_option("--dem_dt_factors", o.dem_dt_factors,
-                "dem_dt as multiples of the case's, max: t_c/10 (at the case's cfd_dt)")
+                "dem_dt as multiples of the case's, max: t_c/10 as the substep (at the largest multiple of it not above the case's cfd_dt)")
       ->capture_default_str();
   s->add_option("--schemes", o.schemes, "decoupled, coupled, or both")->capture_default_str();
   s->add_option("--duration", o.duration_s, "simulated time of each run [s]")

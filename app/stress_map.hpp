@@ -46,7 +46,8 @@ struct StressPoint {
 };
 
 // The grid: for each scheme, U x lambda x cfd_dt at the case's dem_dt,
-// and U x dem_dt at the case's cfd_dt and lambda (the coupled scheme has
+// and U x dem_dt at the case's cfd_dt (max: at the multiple of t_c/10 below
+// it) and lambda (the coupled scheme has
 // no lambda: its points take the case's). Throws std::invalid_argument
 // naming the option of a bad list.
 std::vector<StressPoint> stress_points(const Case& c, const StressOptions& o);

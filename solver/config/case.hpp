@@ -50,6 +50,7 @@ struct Case {
   double gas_density = 1.28;       // kg/m3
   double gas_viscosity = 1.7e-5;   // Pa s
   double inlet_velocity = 0.9;     // m/s, superficial [choice: the experiment's]
+  double inlet_ramp_time = 0.0;    // s, inlet raised linearly from 0 to U over it; 0 = switched on at t = 0 (the paper's)
   int grid_nx = 20;                // cells across, dx = W / nx [choice: about 3 d_p]
   int grid_ny = 108;               // cells up, dy = H / ny
   double domain_depth = 1.0;       // d_p, depth of the 2D bed [choice]

@@ -53,6 +53,10 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("inlet_velocity", c.inlet_velocity,
     "superficial inlet velocity U [m/s] (past about 1.5 m/s the paper's soft spring lets "
     "collisions overlap past the overlap guard: see spring_stiffness)");
+  f("inlet_ramp_time", c.inlet_ramp_time,
+    "time over which the inlet is raised linearly from 0 to inlet_velocity [s], >= 0 and finite, "
+    "0 = switched on at t = 0 (the paper's; a gentler start from the packed bed keeps the "
+    "start-up slug off the lid)");
   f("grid_nx", c.grid_nx, "gas cells across the bed [-], >= 3, dx >= d_p");
   f("grid_ny", c.grid_ny, "gas cells up the bed [-], >= 3, dy >= d_p");
   f("domain_depth", c.domain_depth, "depth of the 2D bed [d_p], > 0");

@@ -160,6 +160,7 @@ void Case::validate() const {
   require_positive("gas_density", gas_density, "kg/m3");
   require_positive("gas_viscosity", gas_viscosity, "Pa s");
   require_non_negative("inlet_velocity", inlet_velocity, "m/s");
+  require_non_negative("inlet_ramp_time", inlet_ramp_time, "s");
   if (grid_nx < 3) out_of_range("grid_nx", grid_nx, ">= 3", "-");
   if (grid_ny < 3) out_of_range("grid_ny", grid_ny, ">= 3", "-");
   check_grid(*this);

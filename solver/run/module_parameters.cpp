@@ -22,7 +22,10 @@ GasParameters gas_parameters(const Case& c) {
   g.density = c.gas_density;
   g.viscosity = c.gas_viscosity;
   g.gravity = c.gravity;
-  g.boundaries.bottom = {BoundaryType::VelocityInlet, c.inlet_velocity};
+  // a ramped inlet starts at 0; the SIMPLER tolerance stays relative to U
+  const bool ramped = c.inlet_ramp_time > 0.0;
+  g.boundaries.bottom = {BoundaryType::VelocityInlet, ramped ? 0.0 : c.inlet_velocity};
+  if (ramped) g.reference_velocity = c.inlet_velocity;
   g.convection = from_name(kConvectionSchemes, "gas_convection", c.gas_convection);
   g.mass_tolerance = c.gas_mass_tolerance;
   g.max_outer_iterations = c.gas_max_outer_iterations;

@@ -9,6 +9,7 @@
 
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/guards.hpp"
+#include "solver/run/inlet_ramp.hpp"
 
 namespace bubblebed {
 namespace {
@@ -47,6 +48,10 @@ void Simulation::step() {
   // eqs (6)-(8), (11): grid porosity, beta and v_p on the faces
   coupling_.update_gas_sources(particles_, gas_);
   const auto t2 = Clock::now();
+  // the inlet of this step's end, t_{n+1} (a ramped start, inlet_ramp_time)
+  if (case_.inlet_ramp_time > 0.0)
+    gas_.set_inlet_velocity(ramped_inlet_velocity(case_.inlet_velocity, case_.inlet_ramp_time,
+                                                  (steps_ + 1) * case_.cfd_dt));
   // eqs (9)-(10): SIMPLER with d eps/dt from the last step's porosity, one
   // thread; beside it (the positions are final) the kernel sum of eqs
   // (1)-(3) on the other thread, joined by this one when the gas is done

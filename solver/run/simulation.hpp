@@ -7,8 +7,9 @@
 //   guards                                        // NaN, overlap, CFL, domain, SIMPLER
 //
 // Start: a settled bed (the packing stage) in gas at rest with the
-// hydrostatic pressure and the inlet flow switched on at t = 0, nothing
-// ramped; the particle forces of the first step come from that state.
+// hydrostatic pressure and the inlet flow switched on at t = 0 (or raised
+// linearly over inlet_ramp_time, not the paper's); the particle forces of
+// the first step come from that state.
 // The whole state between steps (particles, contact histories, gas with its
 // time history, the porosity of the last step for d eps/dt, the local
 // porosity) is saved by save()/load(), so that a restart continues the run

@@ -13,6 +13,7 @@
 
 #include "app/stress_map.hpp"
 #include "app/stress_outputs.hpp"
+#include "solver/config/derived.hpp"
 #include "solver/run/checkpoint.hpp"
 
 using namespace bubblebed;
@@ -118,4 +119,31 @@ TEST(StressMap, CornersOfASmallBedEndAsExpected) {
   EXPECT_EQ(stress_command(c, slow, out, err3), 5);
   EXPECT_EQ(outcome_of(dir + "/slow", stress_points(c, slow)[0]).kind, "hang");
   EXPECT_NE(err3.str().find("1 points ended in a defect"), std::string::npos) << err3.str();
+}
+
+// dem_dt "max" is the validation's limit t_c/10 as the substep itself: the
+// default case (t_c = 2.342e-4 s, cfd_dt 5e-5 s) at cfd_dt = 2 t_c/10, two
+// substeps of t_c/10 (at 5e-5 s it would be three of 1.667e-5 s).
+TEST(StressMap, TheLargestDemStepIsTheSubstepItself) {
+  Case c;
+  StressOptions o;
+  o.velocities = "0.9";
+  o.schemes = "decoupled";
+  o.cfd_dt_factors = "1";
+  o.dem_dt_factors = "max";
+  o.lambdas = "1.12";
+  const std::vector<StressPoint> points = stress_points(c, o);
+  const Derived d = derive(c);
+  const double tc10 = std::min(d.contact_time_pair, d.contact_time_wall) / 10.0;
+  ASSERT_EQ(points.size(), 2u);  // the cfd_dt row's point and the max point
+  const StressPoint& m = points.back();
+  EXPECT_DOUBLE_EQ(m.dem_dt, tc10);
+  EXPECT_NEAR(tc10, 2.342e-5, 1e-8);
+  EXPECT_DOUBLE_EQ(m.cfd_dt, 2.0 * tc10);
+  Case mc = c;
+  mc.cfd_dt = m.cfd_dt;
+  mc.dem_dt = m.dem_dt;
+  mc.validate();
+  EXPECT_EQ(derive(mc).dem_substeps, 2);
+  EXPECT_DOUBLE_EQ(derive(mc).dem_substep, tc10);
 }
