@@ -18,6 +18,7 @@ add_library(bubblebed_cli STATIC
   restart_case.cpp
   run_command.cpp
   run_lock.cpp
+  run_outcome.cpp
   run_series_file.cpp
   run_snapshot.cpp
   run_statistics.cpp
@@ -25,6 +26,8 @@ add_library(bubblebed_cli STATIC
   study_command.cpp
   stress_map.cpp
   stress_outputs.cpp
+  sweep_command.cpp
+  sweep_points.cpp
 )
 # generated headers ("app/default_case.hpp") from the build tree
 target_include_directories(bubblebed_cli PUBLIC ${PROJECT_SOURCE_DIR}

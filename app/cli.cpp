@@ -21,6 +21,7 @@
 #include "app/accuracy_study.hpp"
 #include "app/study_command.hpp"
 #include "app/stress_map.hpp"
+#include "app/sweep_command.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/run/packing.hpp"
 #include "solver/run/run_advice.hpp"
@@ -89,6 +90,11 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
                 "with --restart: let any key differ from the run's case; each difference is "
                 "listed and takes effect (the run becomes another run from that time on)");
   run->add_flag("--overwrite", run_overwrite, "replace a run already in run_dir");
+  bool run_resume = false;
+  run->add_flag("--resume", run_resume,
+                "continue the run in run_dir from its checkpoint if there is one (a run that a "
+                "guard stopped is not run again: its message is said, exit 3), else start it "
+                "(for sweeps and job lists, which can then be re-run)");
   auto* analyze = app.add_subcommand(
       "analyze", "signals of a run against the experiment and the paper: range, dominant "
                  "frequency, cycles; writes RUN_DIR/analysis.{md,csv}");
@@ -168,6 +174,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       ->capture_default_str();
   StressOptions stress_options;
   CLI::App* stress = add_stress_subcommand(app, c, stress_options);
+  SweepOptions sweep_options;
+  CLI::App* sweep = add_sweep_subcommand(app, c, sweep_options);
   auto* show_case = app.add_subcommand(
       "case", "print the built-in default case file (TOML), or with --resolved the case "
               "resolved from a case file and options, every parameter included");
@@ -231,7 +239,12 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
         err << "error: --accept_changes goes with --restart\n";
         return 2;
       }
-      return run_command(c, run_accept_changes ? RunStart::RestartWithChanges
+      if (run_resume && (run_restart || run_overwrite)) {
+        err << "error: --resume excludes --restart and --overwrite\n";
+        return 2;
+      }
+      return run_command(c, run_resume           ? RunStart::Resume
+                            : run_accept_changes ? RunStart::RestartWithChanges
                             : run_restart      ? RunStart::Restart
                             : run_overwrite    ? RunStart::Overwrite
                                                : RunStart::Fresh,
@@ -242,6 +255,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
       return study_fluidization_command(c, fluidization_steps, out, err);
     if (study_accuracy->parsed()) return study_accuracy_command(c, accuracy, out, err);
     if (stress->parsed()) return stress_command(c, stress_options, out, err);
+    if (sweep->parsed()) return sweep_command(c, sweep_options, out, err);
   } catch (const CaseError& e) {
     err << "error: " << e.what() << "\n";
     return 2;

@@ -173,9 +173,15 @@ int report_end(const Case& c, const RunResult& r, const Simulation& sim,
     return 4;
   }
   if (r.end == RunEnd::stopped) {
-    err << "error: run stopped: " << r.guard << "; "
-        << what_is_kept(c, checkpoint, "continue with --restart --accept_changes and a remedy")
-        << "\n";
+    const std::string said =
+        "error: run stopped: " + r.guard + "; " +
+        what_is_kept(c, checkpoint, "continue with --restart --accept_changes and a remedy") + "\n";
+    err << said;
+    try {
+      write_file_durably((fs::path(c.run_dir) / kStoppedFile).string(), said, "stop record");
+    } catch (const FileWriteError& e) {
+      err << "run: " << e.what() << " (--resume will run it again)\n";
+    }
     return 3;
   }
   return 0;
@@ -233,13 +239,21 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   const fs::path dir(c.run_dir);
   const std::string diagnostics = (dir / "diagnostics.csv").string();
   const std::string checkpoint = (dir / "checkpoint.bbck").string();
-  const bool restart = start == RunStart::Restart || start == RunStart::RestartWithChanges;
   const RunLock lock(c.run_dir);
   if (!lock.held()) {
     err << "error: run_dir = " << c.run_dir << " is " << lock.why_not()
         << ": wait for that run to end, or choose another --run_dir\n";
     return 2;
   }
+  if (start == RunStart::Resume) {
+    if (std::ifstream stopped{dir / kStoppedFile}) {
+      err << "run: --resume: " << c.run_dir << " was stopped by a guard (not run again):\n"
+          << stopped.rdbuf();
+      return 3;
+    }
+    start = fs::exists(checkpoint) ? RunStart::Restart : RunStart::Overwrite;
+  }
+  const bool restart = start == RunStart::Restart || start == RunStart::RestartWithChanges;
   if (restart && !fs::exists(checkpoint)) {
     err << "error: --restart: no checkpoint " << checkpoint << " to continue from\n";
     return 2;
@@ -254,6 +268,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   }
   if (start == RunStart::Overwrite)
     for (const char* old : {"particles", "fields", "frames"}) fs::remove_all(dir / old);
+  fs::remove(dir / kStoppedFile);
   fs::create_directories(dir);
   write_file_durably((dir / "case.toml").string(), to_toml(c), "case");
   const ModuleParameters m = module_parameters(c);

@@ -10,7 +10,14 @@ namespace bubblebed {
 // Restart continues with the case the run was made with (only the keys of
 // restart_case.hpp may differ); RestartWithChanges lets every key differ,
 // each listed as taking effect (--restart --accept_changes).
-enum class RunStart { Fresh, Overwrite, Restart, RestartWithChanges };
+// Resume (sweeps, job lists): continue the run in run_dir from its
+// checkpoint; a run that a guard stopped is not run again (its message is
+// said again, exit 3); with no checkpoint, start it afresh (Overwrite).
+enum class RunStart { Fresh, Overwrite, Restart, RestartWithChanges, Resume };
+
+// RUN_DIR/stopped.txt: the guard's message of a run that a guard stopped
+// (removed when the run starts again).
+constexpr const char* kStoppedFile = "stopped.txt";
 
 // Runs c to c.end_time in c.run_dir (case.toml, diagnostics.csv,
 // checkpoint.bbck, summary.txt). Returns the exit code: 0 done, 2 bad

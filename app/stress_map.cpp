@@ -65,15 +65,6 @@ std::vector<std::string> scheme_names(const std::string& list) {
   return v;
 }
 
-// "... at t = 0.20265 s (step 4053)" -> t, step.
-void time_and_step(const std::string& text, double& t, long& step) {
-  const std::size_t at = text.rfind(" at t = ");
-  if (at == std::string::npos) return;
-  t = std::strtod(text.c_str() + at + 8, nullptr);
-  const std::size_t s = text.find("(step ", at);
-  if (s != std::string::npos) step = std::strtol(text.c_str() + s + 6, nullptr, 10);
-}
-
 }  // namespace
 
 std::vector<StressPoint> stress_points(const Case& c, const StressOptions& o) {
@@ -97,41 +88,6 @@ std::vector<StressPoint> stress_points(const Case& c, const StressOptions& o) {
       for (double u : us) add({scheme, u, c.kernel_lambda, dem.cfd_dt, dem.dem_dt});
   }
   return points;
-}
-
-StressOutcome classify_outcome(int exit_code, int signal, bool timed_out, const std::string& log) {
-  StressOutcome o;
-  const std::size_t e = log.rfind("error: ");
-  const std::string said = e == std::string::npos ? "" : log.substr(e + 7, log.find('\n', e) - e - 7);
-  if (timed_out) {
-    o.kind = "hang";
-  } else if (signal != 0) {
-    o.kind = "crash";
-    o.detail = "signal " + std::to_string(signal) + " (" + strsignal(signal) + ")";
-  } else if (exit_code == 0) {
-    o.kind = "finished";
-  } else if (exit_code == 2) {
-    o.kind = "refused";
-    o.detail = said;
-  } else if (exit_code == 3 && said.rfind("run stopped: ", 0) == 0) {
-    // the guard's message ends with its time and step; what is kept follows
-    const std::size_t at = said.find(" at t = "), end = said.find("; ", at == std::string::npos ? 0 : at);
-    o.detail = said.substr(13, end == std::string::npos ? std::string::npos : end - 13);
-    time_and_step(o.detail, o.time_s, o.step);
-    const std::pair<const char*, const char*> kinds[] = {
-        {"particle overlap", "overlap"}, {"gas CFL", "cfl"}, {"SIMPLER", "simpler"},
-        {"outside the domain", "outside"}, {"not finite", "not_finite"}};
-    o.kind = "unexplained";
-    for (const auto& [text, kind] : kinds)
-      if (o.detail.find(text) != std::string::npos) {
-        o.kind = kind;
-        break;
-      }
-  } else {
-    o.kind = "unexplained";
-    o.detail = "exit " + std::to_string(exit_code) + (said.empty() ? "" : ": " + said);
-  }
-  return o;
 }
 
 int stress_command(const Case& c, const StressOptions& o, std::ostream& out, std::ostream& err) {
@@ -187,7 +143,7 @@ int stress_command(const Case& c, const StressOptions& o, std::ostream& out, std
     std::ifstream in(run / "log.txt");
     const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (r.exit_code == 130) return;  // interrupted: run again next time
-    StressOutcome s = classify_outcome(r.exit_code, r.signal, r.timed_out, log);
+    RunOutcome s = classify_outcome(r.exit_code, r.signal, r.timed_out, log);
     s.wall_s = r.wall_s;
     if (s.kind == "finished") run_extremes(run / "run" / "diagnostics.csv", s);
     write_outcome(run / "outcome.csv", s);

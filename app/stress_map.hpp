@@ -1,14 +1,8 @@
 // `bubblebed stress`: the stability map (issue 13). Runs the case from its
 // packed bed at every point of a grid, output off, N at a time with a
 // wall-clock limit each (app/child_runs.hpp), into STRESS_DIR/runs/NAME,
-// and names each outcome:
-//   finished                 the run reached its end (with its largest
-//                            kinetic energy and overlap);
-//   overlap, cfl, simpler,   a guard stopped it (run/guards.hpp), at its
-//   not_finite, outside      time and step;
-//   refused                  the case was refused (exit 2: bad input);
-//   crash, hang, unexplained a defect: a signal, past the wall limit, any
-//                            other exit.
+// and names each outcome (app/run_outcome.hpp: finished, a guard, refused,
+// or a defect: crash, hang, unexplained).
 // A point with an outcome is not run again (re-running resumes a map).
 // Writes STRESS_DIR/outcomes.csv and .md, stable_cfd_dt.md (the largest
 // stable cfd_dt at each U) and map_SCHEME.png (U against lambda, a panel
@@ -21,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/run_outcome.hpp"
 #include "solver/config/case.hpp"
 
 namespace bubblebed {
@@ -51,18 +46,6 @@ struct StressPoint {
 // no lambda: its points take the case's). Throws std::invalid_argument
 // naming the option of a bad list.
 std::vector<StressPoint> stress_points(const Case& c, const StressOptions& o);
-
-struct StressOutcome {
-  std::string kind;    // finished, overlap, cfl, ... (above)
-  std::string detail;  // the guard's or the error's message
-  double time_s = -1.0;
-  long step = -1;
-  double wall_s = 0.0;
-  double max_kinetic_energy_j = -1.0, max_overlap_dp = -1.0;  // finished runs
-};
-
-// The outcome of a run from its exit and its log (the guard's message).
-StressOutcome classify_outcome(int exit_code, int signal, bool timed_out, const std::string& log);
 
 int stress_command(const Case& c, const StressOptions& o, std::ostream& out, std::ostream& err);
 

@@ -31,48 +31,9 @@ constexpr Kind kKinds[] = {{"finished", 2, false},   {"overlap", 3, false},
 
 }  // namespace
 
-void run_extremes(const fs::path& diagnostics, StressOutcome& s) {
-  std::ifstream in(diagnostics);
-  const CsvTable t = read_csv(in, diagnostics.string());
-  // a NaN anywhere makes the extreme NaN (a diverged run is not bounded)
-  const auto largest = [&](const char* name) {
-    double m = -1.0;
-    if (const std::vector<double>* c = t.find(name))
-      for (double v : *c) m = std::isnan(v) || std::isnan(m) ? std::nan("") : std::max(m, v);
-    return m;
-  };
-  s.max_kinetic_energy_j = largest("kinetic_energy_J");
-  s.max_overlap_dp = largest("max_overlap_dp");
-}
-
-void write_outcome(const fs::path& file, const StressOutcome& s) {
-  char line[256];
-  std::snprintf(line, sizeof line, "%s,%.9g,%ld,%.3f,%.6g,%.6g,", s.kind.c_str(), s.time_s, s.step,
-                s.wall_s, s.max_kinetic_energy_j, s.max_overlap_dp);
-  write_text(file, line + s.detail + "\n");
-}
-
-bool read_outcome(const fs::path& file, StressOutcome& s) {
-  std::ifstream in(file);
-  std::string line;
-  if (!std::getline(in, line)) return false;
-  std::stringstream cells(line);
-  std::string v[6];
-  for (auto& x : v)
-    if (!std::getline(cells, x, ',')) return false;
-  s.kind = v[0];
-  s.time_s = std::strtod(v[1].c_str(), nullptr);
-  s.step = std::strtol(v[2].c_str(), nullptr, 10);
-  s.wall_s = std::strtod(v[3].c_str(), nullptr);
-  s.max_kinetic_energy_j = std::strtod(v[4].c_str(), nullptr);
-  s.max_overlap_dp = std::strtod(v[5].c_str(), nullptr);
-  std::getline(cells, s.detail);
-  return true;
-}
-
 namespace {
 
-using Done = std::vector<std::pair<StressPoint, StressOutcome>>;
+using Done = std::vector<std::pair<StressPoint, RunOutcome>>;
 
 // outcomes.csv and outcomes.md: a row per point with an outcome.
 void write_outcome_tables(const fs::path& dir, const Done& done) {
@@ -166,7 +127,7 @@ int write_stress_outputs(const Case& c, const StressOptions& o,
   Done done;
   std::map<std::string, int> counts;
   for (const StressPoint& p : points) {
-    StressOutcome s;
+    RunOutcome s;
     if (!read_outcome(dir / "runs" / p.name() / "outcome.csv", s)) continue;
     done.push_back({p, s});
     ++counts[s.kind];

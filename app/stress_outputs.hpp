@@ -10,13 +10,6 @@
 
 namespace bubblebed {
 
-// The largest kinetic energy and overlap of a finished run's diagnostics.
-void run_extremes(const std::filesystem::path& diagnostics, StressOutcome& s);
-
-// One line: kind,time_s,step,wall_s,max_kinetic_energy_j,max_overlap_dp,detail.
-void write_outcome(const std::filesystem::path& file, const StressOutcome& s);
-bool read_outcome(const std::filesystem::path& file, StressOutcome& s);
-
 // outcomes.csv and .md, stable_cfd_dt.md, map_SCHEME.png; the exit code:
 // 0, or 5 when a point ended in a defect (crash, hang, unexplained).
 int write_stress_outputs(const Case& c, const StressOptions& o,

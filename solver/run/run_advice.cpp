@@ -47,6 +47,15 @@ RunAdvice advise(const Case& c, const Derived& d) {
     a.warnings.push_back(w.str());
     w.str("");
   }
+  if (U > kUnrampedLidInlet && !(c.inlet_ramp_time > 0.0)) {
+    w << "the inlet switched on at once at U = " << U << " m/s (past " << kUnrampedLidInlet
+      << " m/s): the stability map stopped every such start of the paper's bed at 3 m/s on the "
+         "overlap guard within 0.2 s, the start-up slug striking the lid, whatever the spring "
+         "(k_n up to 3400 N/m): raise the inlet over inlet_ramp_time (0.5 s held 3 m/s with "
+         "k_n = 1200 N/m)";
+    a.warnings.push_back(w.str());
+    w.str("");
+  }
   if (a.cfl > kAdvisedCfl) {
     w << "the gas CFL number at U / eps_mf = " << a.gas_speed << " m/s is " << a.cfl
       << " (the guard stops at 1): cfd_dt <= " << kAdvisedCfl * std::min(dx, dy) / a.gas_speed

@@ -10,7 +10,9 @@
 //  - the gas cell size in d_p;
 //  - the gas CFL number at the interstitial speed U / eps_mf.
 // A warning for each limit the estimate crosses (the pair overlap, the one
-// kImpactSpeedPerU was measured with; the CFL number), with a remedy.
+// kImpactSpeedPerU was measured with; the CFL number), with a remedy, and
+// one from the stability map itself: an inlet switched on at once past
+// kUnrampedLidInlet throws the packed bed against the lid.
 #pragma once
 
 #include <ostream>
@@ -28,6 +30,14 @@ namespace bubblebed {
 // the overlap guard stopped U = 1.5 m/s (lambda 0.5) at 10.4%, the pair
 // overlap at 1.5 U. The stability map of issue 13 is to replace it.
 constexpr double kImpactSpeedPerU = 1.5;
+// The inlet past which a start with the inlet switched on at once
+// (inlet_ramp_time = 0) stops on the overlap guard at the lid [measured,
+// the stability map of issue 13, README]: the start-up slug of the paper's
+// bed struck the lid at 0.2 s at U = 3 m/s with k_n = 200, 1200 and 3400
+// N/m (at 6.7 m/s = 2.2 U, from the 10.5% of the stiffest), and in a
+// domain twice as tall; at 2 m/s with k_n = 1200 N/m it only touched it
+// (5.0%, finished); a 0.5 s ramp held 3 m/s with 1200 N/m. The midpoint.
+constexpr double kUnrampedLidInlet = 2.5;  // m/s
 // The gas CFL number above which the advisor warns (the guard stops at 1).
 constexpr double kAdvisedCfl = 0.5;
 

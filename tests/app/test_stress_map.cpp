@@ -44,8 +44,8 @@ StressOptions small_map(const std::string& dir, const std::string& velocities) {
   return o;
 }
 
-StressOutcome outcome_of(const std::string& dir, const StressPoint& p) {
-  StressOutcome s;
+RunOutcome outcome_of(const std::string& dir, const StressPoint& p) {
+  RunOutcome s;
   EXPECT_TRUE(read_outcome(fs::path(dir) / "runs" / p.name() / "outcome.csv", s)) << p.name();
   return s;
 }
@@ -56,7 +56,7 @@ TEST(StressMap, OutcomesNamedFromTheExitAndTheLog) {
   const std::string overlap =
       "run: t = 0.1\nerror: run stopped: particle overlap 12.09% of d_p above 10% (the spring "
       "...) at t = 0.20265 s (step 4053); no checkpoint yet\n";
-  StressOutcome o = classify_outcome(3, 0, false, overlap);
+  RunOutcome o = classify_outcome(3, 0, false, overlap);
   EXPECT_EQ(o.kind, "overlap");
   EXPECT_DOUBLE_EQ(o.time_s, 0.20265);
   EXPECT_EQ(o.step, 4053);
@@ -88,7 +88,7 @@ TEST(StressMap, CornersOfASmallBedEndAsExpected) {
   ASSERT_EQ(points.size(), 2u);
   EXPECT_EQ(outcome_of(dir, points[0]).kind, "finished");
   EXPECT_LT(outcome_of(dir, points[0]).max_overlap_dp, 0.1);
-  const StressOutcome cfl = outcome_of(dir, points[1]);
+  const RunOutcome cfl = outcome_of(dir, points[1]);
   EXPECT_EQ(cfl.kind, "cfl");
   EXPECT_EQ(cfl.step, 1);
   for (const char* f : {"outcomes.csv", "outcomes.md", "stable_cfd_dt.md", "map_decoupled.png"})
@@ -107,7 +107,7 @@ TEST(StressMap, CornersOfASmallBedEndAsExpected) {
   soft.spring_stiffness = 20.0;
   soft.pack_file = dir + "/packed_soft.bbck";
   ASSERT_EQ(stress_command(soft, small_map(dir + "/soft", "2"), out, err), 0) << err.str();
-  const StressOutcome overlap = outcome_of(dir + "/soft", stress_points(soft, small_map(dir, "2"))[0]);
+  const RunOutcome overlap = outcome_of(dir + "/soft", stress_points(soft, small_map(dir, "2"))[0]);
   EXPECT_EQ(overlap.kind, "overlap");
   EXPECT_GT(overlap.time_s, 0.0);
 

@@ -52,9 +52,30 @@ TEST(RunAdvice, WarnsPastTheOverlapGuardAndTheCflLimitWithARemedy) {
   c.inlet_velocity = 200.0;
   a = advise(c, derive(c));
   EXPECT_NEAR(a.cfl, 4.67836, 1e-5);
-  ASSERT_EQ(a.warnings.size(), 2u);
-  EXPECT_NE(a.warnings[1].find("cfd_dt <= 5.34e-06 s"), std::string::npos) << a.warnings[1];
+  ASSERT_EQ(a.warnings.size(), 3u);  // the overlap, the lid, the CFL number
+  EXPECT_NE(a.warnings[2].find("cfd_dt <= 5.34e-06 s"), std::string::npos) << a.warnings[2];
   std::ostringstream out;
   report_advice(a, out);
   EXPECT_NE(out.str().find("warning: the gas CFL number"), std::string::npos) << out.str();
+}
+
+// The map's lid (kUnrampedLidInlet = 2.5 m/s): U = 3 m/s with the spring
+// that holds its collisions (k_n = 1200 N/m: the pair at 4.5 m/s overlaps
+// 4.58028% x sqrt(200/1200) x 4.5 = 8.4145% < 10%) warns of the lid when
+// switched on at once, and not when ramped; U = 2 m/s does not warn of it.
+TEST(RunAdvice, WarnsOfTheLidAtAFastInletSwitchedOnAtOnce) {
+  Case c;
+  c.inlet_velocity = 3.0;
+  c.spring_stiffness = 1200.0;
+  c.dem_dt = 9.5e-6;
+  RunAdvice a = advise(c, derive(c));
+  EXPECT_NEAR(a.pair_overlap, 0.084145, 2e-6);
+  ASSERT_EQ(a.warnings.size(), 1u);
+  EXPECT_NE(a.warnings[0].find("striking the lid"), std::string::npos) << a.warnings[0];
+  EXPECT_NE(a.warnings[0].find("inlet_ramp_time"), std::string::npos) << a.warnings[0];
+  c.inlet_ramp_time = 0.5;
+  EXPECT_TRUE(advise(c, derive(c)).warnings.empty());
+  c.inlet_ramp_time = 0.0;
+  c.inlet_velocity = 2.0;
+  EXPECT_TRUE(advise(c, derive(c)).warnings.empty());
 }

@@ -1,0 +1,257 @@
+#include "app/sweep_command.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+#include "app/case_options.hpp"
+#include "app/child_runs.hpp"
+#include "app/pack_command.hpp"
+#include "app/run_outcome.hpp"
+#include "app/study_output.hpp"
+#include "app/sweep_points.hpp"
+#include "solver/config/case_fields.hpp"
+#include "solver/run/module_parameters.hpp"
+
+namespace bubblebed {
+namespace fs = std::filesystem;
+namespace {
+
+// Keys that do not change the packing stage: points differing only in these
+// share one packed bed (every other key makes its own).
+constexpr const char* kNotPacking[] = {
+    "inlet_velocity", "inlet_ramp_time", "gas_density", "gas_viscosity", "grid_nx", "grid_ny",
+    "domain_depth", "gas_convection", "gas_mass_tolerance", "gas_max_outer_iterations",
+    "coupling", "kernel_length", "kernel_lambda", "porosity_min", "local_porosity_interval",
+    "kernel_precision", "kernel_wall_correction", "end_time", "diagnostics_interval",
+    "checkpoint_interval", "probe_height", "bubble_porosity", "emulsion_porosity",
+    "output_interval", "output_fields", "frame_interval", "frame_scenes", "frame_colour",
+    "frame_width", "frame_height", "frame_view_height", "frame_speed_max", "movie_fps"};
+
+bool changes_packing(const std::string& key) {
+  return std::none_of(std::begin(kNotPacking), std::end(kNotPacking),
+                      [&](const char* k) { return key == k; });
+}
+
+struct PlannedRun {
+  SweepPoint point;
+  Case c;
+  fs::path case_file, run_dir;
+};
+
+// The base case with the point's values, read as their options (the same
+// validators as the command line), then validated.
+Case point_case(const Case& base, const SweepPoint& p) {
+  Case c = base;
+  CLI::App app;
+  add_case_options(app, c);
+  std::vector<std::string> args;
+  for (const auto& [key, value] : p.values) args.insert(args.end(), {"--" + key, value});
+  std::reverse(args.begin(), args.end());  // CLI11 takes a vector in reverse
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    throw SweepError("sweep point " + p.name() + ": " + e.what());
+  }
+  try {
+    c.validate();
+  } catch (const CaseError& e) {
+    throw SweepError("sweep point " + p.name() + ": " + e.what());
+  }
+  return c;
+}
+
+std::vector<PlannedRun> plan(const Case& base, const SweepOptions& o, const fs::path& dir) {
+  std::vector<SweepAxis> axes;
+  for (const std::string& s : o.sweeps) axes.push_back(parse_sweep_axis(s));
+  std::vector<PlannedRun> runs;
+  for (const SweepPoint& p : sweep_points(axes)) {
+    std::string pack = "packed";
+    for (const auto& [key, value] : p.values)
+      if (changes_packing(key)) pack += "__" + SweepPoint{{{key, value}}}.name();
+    PlannedRun r{p, point_case(base, p), dir / "cases" / (p.name() + ".toml"),
+                 dir / "runs" / p.name()};
+    r.c.run_dir = r.run_dir.string();
+    r.c.pack_file = (dir / (pack + ".bbck")).string();
+    runs.push_back(r);
+  }
+  return runs;
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+std::vector<std::string> run_argv(const std::string& program, const PlannedRun& r, int threads) {
+  return {program, "run", "--resume", "--case", r.case_file.string(), "--threads",
+          std::to_string(threads)};
+}
+
+void write_job_files(const SweepOptions& o, const fs::path& dir,
+                     const std::vector<PlannedRun>& runs, const std::string& program, int threads,
+                     SweepEngine engine, std::ostream& out) {
+  std::string jobs;
+  for (const PlannedRun& r : runs) {
+    for (const std::string& a : run_argv(program, r, threads)) jobs += quoted(a) + " ";
+    jobs += "> " + quoted((r.run_dir / "log.txt").string()) + " 2>&1\n";
+  }
+  write_text(dir / "jobs.txt", jobs);
+  if (engine == SweepEngine::Parallel) {
+    out << "sweep: wrote " << (dir / "jobs.txt").string() << " (" << runs.size()
+        << " runs); run them with\n  parallel -j " << o.jobs << " --joblog "
+        << quoted((dir / "parallel.log").string()) << " :::: "
+        << quoted((dir / "jobs.txt").string()) << "\n";
+    return;
+  }
+  std::ostringstream s;
+  s << "#!/bin/bash\n"
+    << "# bubblebed sweep of " << runs.size() << " runs: sbatch " << (dir / "sweep.sbatch").string()
+    << "\n# task ID runs line ID + 1 of jobs.txt (a finished run is skipped, an\n"
+    << "# interrupted one resumes from its checkpoint: submit the array again)\n"
+    << "#SBATCH --job-name=bubblebed-sweep\n"
+    << "#SBATCH --array=0-" << runs.size() - 1 << "%" << o.jobs << "\n"
+    << "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=" << threads << "\n"
+    << "#SBATCH --output=" << (dir / "slurm-%A_%a.out").string() << "\n"
+    << "set -euo pipefail\n"
+    << "line=\"$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << quoted((dir / "jobs.txt").string())
+    << ")\"\n"
+    << "[ -n \"$line\" ] || { echo \"no job $SLURM_ARRAY_TASK_ID\" >&2; exit 2; }\n"
+    << "exec bash -c \"$line\"\n";
+  write_text(dir / "sweep.sbatch", s.str());
+  out << "sweep: wrote " << (dir / "sweep.sbatch").string() << " (an array of " << runs.size()
+      << " tasks, " << o.jobs << " at a time) and jobs.txt; submit with\n  sbatch "
+      << quoted((dir / "sweep.sbatch").string()) << "\n";
+}
+
+// SWEEP_DIR/points.csv: the name and the swept values of every point.
+void write_points(const fs::path& dir, const std::vector<PlannedRun>& runs) {
+  std::string csv = "name";
+  for (const auto& [key, value] : runs.front().point.values) csv += "," + key;
+  csv += "\n";
+  for (const PlannedRun& r : runs) {
+    csv += r.point.name();
+    for (const auto& [key, value] : r.point.values) csv += "," + value;
+    csv += "\n";
+  }
+  write_text(dir / "points.csv", csv);
+}
+
+std::string read_all(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The local engine: N at a time; returns the exit code.
+int run_here(const SweepOptions& o, const fs::path& dir, const std::vector<PlannedRun>& runs,
+             const std::string& program, int threads, std::ostream& out) {
+  std::vector<ChildJob> jobs;
+  for (const PlannedRun& r : runs)
+    jobs.push_back({run_argv(program, r, threads), (r.run_dir / "log.txt").string()});
+  out << "sweep: " << runs.size() << " runs, " << o.jobs << " at a time, " << threads
+      << " thread(s) each, into " << (dir / "runs").string() << std::endl;
+  std::vector<RunOutcome> outcomes(runs.size());
+  std::size_t done = 0;
+  int defects = 0, interrupted = 0;
+  run_children(jobs, o.jobs, o.wall_limit_s, [&](std::size_t k, const ChildResult& res) {
+    const PlannedRun& r = runs[k];
+    RunOutcome s = classify_outcome(res.exit_code, res.signal, res.timed_out,
+                                    read_all(r.run_dir / "log.txt"));
+    s.wall_s = res.wall_s;
+    if (res.exit_code == 130) s = {"interrupted", "resumes from its checkpoint next time"};
+    if (s.kind == "finished") run_extremes(r.run_dir / "diagnostics.csv", s);
+    write_outcome(r.run_dir / "outcome.csv", s);
+    outcomes[k] = s;
+    defects += is_defect(s);
+    interrupted += s.kind == "interrupted";
+    out << "sweep: " << ++done << "/" << runs.size() << " " << r.point.name() << ": " << s.kind
+        << (s.kind == "finished" || s.detail.empty() ? "" : ": " + s.detail) << " ("
+        << format("%.0f", res.wall_s) << " s wall)" << std::endl;
+  });
+  std::string csv = "name,outcome,time_s,wall_s,detail\n",
+              md = "| run | outcome | t [s] | wall [s] | detail |\n| --- | --- | --- | --- | --- |\n";
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const RunOutcome& s = outcomes[k];
+    std::string detail = s.detail;
+    std::replace(detail.begin(), detail.end(), ',', ';');
+    csv += runs[k].point.name() + "," + s.kind + "," + format("%g", s.time_s) + "," +
+           format("%.1f", s.wall_s) + "," + detail + "\n";
+    md += "| " + runs[k].point.name() + " | " + s.kind + " | " +
+          (s.time_s >= 0 ? format("%g", s.time_s) : "") + " | " + format("%.0f", s.wall_s) +
+          " | " + s.detail + " |\n";
+  }
+  write_text(dir / "sweep.csv", csv);
+  write_text(dir / "sweep.md", md);
+  out << "sweep: wrote " << (dir / "sweep.md").string() << " and sweep.csv\n";
+  if (interrupted > 0) return 130;
+  return defects > 0 ? 5 : 0;
+}
+
+}  // namespace
+
+int sweep_command(const Case& c, const SweepOptions& o, std::ostream& out, std::ostream& err) {
+  const fs::path dir = fs::absolute(o.sweep_dir);
+  std::vector<PlannedRun> runs;
+  SweepEngine engine;
+  try {
+    engine = from_name(kSweepEngines, "--engine", o.engine);
+    runs = plan(c, o, dir);
+  } catch (const std::invalid_argument& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
+  const int threads = c.threads > 0 ? c.threads : std::max(1, omp_get_num_procs() / o.jobs);
+  std::set<std::string> packed;
+  fs::create_directories(dir / "cases");
+  for (const PlannedRun& r : runs) {
+    fs::create_directories(r.run_dir);
+    write_text(r.case_file, to_toml(r.c));
+    if (!packed.insert(r.c.pack_file).second) continue;  // the packed bed, made once, shared
+    const ModuleParameters m = module_parameters(r.c);
+    Particles p;
+    Dem dem(m.dem, static_cast<std::size_t>(r.c.particle_count));
+    load_or_pack(r.c, m, p, dem, out, err);
+  }
+  write_points(dir, runs);
+  const std::string program =
+      o.program.empty() ? fs::read_symlink("/proc/self/exe").string() : o.program;
+  if (engine != SweepEngine::Local) {
+    write_job_files(o, dir, runs, program, threads, engine, out);
+    return 0;
+  }
+  return run_here(o, dir, runs, program, threads, out);
+}
+
+CLI::App* add_sweep_subcommand(CLI::App& app, Case& c, SweepOptions& o) {
+  CLI::App* s = app.add_subcommand(
+      "sweep", "runs of the case over lists and ranges of its keys (--sweep KEY=VALUES, "
+               "repeated), one run directory per point under --sweep_dir; re-running skips "
+               "finished runs and resumes interrupted ones; here N at a time, or as a GNU "
+               "parallel job list or a Slurm array job");
+  add_case_options(*s, c);
+  s->fallthrough();
+  s->add_option("--sweep_dir", o.sweep_dir, "output directory [path]")->capture_default_str();
+  s->add_option("--sweep", o.sweeps,
+                "KEY=VALUES, an axis: a list (kernel_lambda=0.8,1.12,1.5) or a range "
+                "FIRST:LAST:STEP (inlet_velocity=0.5:1.5:0.1); repeat for more axes, the points "
+                "are every combination")
+      ->required();
+  s->add_option("--jobs", o.jobs, "runs at a time (threads split between them) [-]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  s->add_option("--engine", o.engine, "where the runs go: " + names_of(kSweepEngines))
+      ->capture_default_str();
+  s->add_option("--wall_limit", o.wall_limit_s,
+                "local engine: wall time per run past which it is killed (a hang) [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  return s;
+}
+
+}  // namespace bubblebed

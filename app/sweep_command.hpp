@@ -1,0 +1,45 @@
+// `bubblebed sweep` (issue 14): runs of a case over lists and ranges of
+// its keys (app/sweep_points.hpp), one run directory per point,
+// SWEEP_DIR/runs/NAME, its resolved case in SWEEP_DIR/cases/NAME.toml. The
+// packed bed is made once per distinct packing and shared. Each point is
+// `bubblebed run --resume --case SWEEP_DIR/cases/NAME.toml --threads T`, so
+// re-running a sweep skips finished runs, resumes interrupted ones from
+// their checkpoints and does not run a guard-stopped one again. Engines:
+//   local     N at a time here (child processes, threads split between
+//             them), a failed run reported with its guard's message, the
+//             rest going on; SWEEP_DIR/sweep.csv and .md list the outcomes;
+//   parallel  writes SWEEP_DIR/jobs.txt, one command per line, for GNU
+//             parallel (`parallel -j N :::: SWEEP_DIR/jobs.txt`);
+//   slurm     writes jobs.txt and SWEEP_DIR/sweep.sbatch, a Slurm array
+//             job whose task SLURM_ARRAY_TASK_ID runs line ID + 1.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "solver/config/case.hpp"
+#include "solver/util/name_table.hpp"
+
+namespace bubblebed {
+
+enum class SweepEngine { Local, Parallel, Slurm };
+inline constexpr Named<SweepEngine> kSweepEngines[] = {
+    {"local", SweepEngine::Local}, {"parallel", SweepEngine::Parallel}, {"slurm", SweepEngine::Slurm}};
+
+struct SweepOptions {
+  std::string sweep_dir = "out/sweep";
+  std::vector<std::string> sweeps;  // KEY=VALUES, one axis each
+  int jobs = 2;                     // runs at a time
+  std::string engine = "local";
+  double wall_limit_s = 86400.0;  // local: per run, past it killed (a hang)
+  std::string program;            // the bubblebed binary (default: this one)
+};
+
+int sweep_command(const Case& c, const SweepOptions& o, std::ostream& out, std::ostream& err);
+
+CLI::App* add_sweep_subcommand(CLI::App& app, Case& c, SweepOptions& o);
+
+}  // namespace bubblebed

@@ -1,0 +1,123 @@
+#include "app/sweep_points.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "solver/config/case.hpp"
+#include "solver/config/case_fields.hpp"
+
+namespace bubblebed {
+namespace {
+
+constexpr const char* kSetBySweep[] = {"run_dir", "pack_file", "threads"};
+constexpr long kMaxRangeValues = 10000;
+
+std::vector<std::string> case_keys() {
+  std::vector<std::string> keys;
+  Case c;
+  for_each_case_field(c, [&](const char* name, auto&, const auto&) { keys.push_back(name); });
+  return keys;
+}
+
+double number(const std::string& spec, const std::string& word) {
+  char* end = nullptr;
+  const double v = std::strtod(word.c_str(), &end);
+  if (word.empty() || *end != '\0' || !std::isfinite(v))
+    throw SweepError("--sweep " + spec + ": \"" + word + "\" is not a finite number");
+  return v;
+}
+
+// FIRST:LAST:STEP, LAST included when reached to 1e-9 of STEP.
+std::vector<std::string> range_values(const std::string& spec, const std::string& range) {
+  std::vector<std::string> parts;
+  std::stringstream words(range);
+  for (std::string w; std::getline(words, w, ':');) parts.push_back(w);
+  if (parts.size() != 3)
+    throw SweepError("--sweep " + spec + ": a range is FIRST:LAST:STEP (e.g. 0.5:1.5:0.1)");
+  const double first = number(spec, parts[0]), last = number(spec, parts[1]),
+               step = number(spec, parts[2]);
+  const double n = std::floor((last - first) / step + 1e-9);
+  if (!(step != 0.0) || !(n >= 0.0) || n >= kMaxRangeValues)
+    throw SweepError("--sweep " + spec + ": the range from " + parts[0] + " to " + parts[1] +
+                     " in steps of " + parts[2] + " is empty or has more than " +
+                     std::to_string(kMaxRangeValues) + " values");
+  std::vector<std::string> v;
+  for (long k = 0; k <= static_cast<long>(n); ++k) {
+    char s[40];
+    std::snprintf(s, sizeof s, "%.10g", first + static_cast<double>(k) * step);
+    v.push_back(s);
+  }
+  return v;
+}
+
+}  // namespace
+
+SweepAxis parse_sweep_axis(const std::string& spec) {
+  const std::size_t eq = spec.find('=');
+  if (eq == std::string::npos)
+    throw SweepError("--sweep " + spec + ": give KEY=VALUES (e.g. inlet_velocity=0.5:1.5:0.1 "
+                     "or kernel_lambda=0.8,1.12,1.5)");
+  SweepAxis a{spec.substr(0, eq), {}};
+  const std::vector<std::string> keys = case_keys();
+  bool known = false;
+  for (const std::string& k : keys) known = known || k == a.key;
+  if (!known) {
+    std::string list;
+    for (const std::string& k : keys) list += (list.empty() ? "" : ", ") + k;
+    throw SweepError("--sweep " + spec + ": \"" + a.key + "\" is not a case key; the keys: " +
+                     list);
+  }
+  for (const char* k : kSetBySweep)
+    if (a.key == k)
+      throw SweepError("--sweep " + spec + ": " + a.key +
+                       " is set by the sweep itself (run_dir and pack_file under --sweep_dir, "
+                       "threads from --jobs)");
+  const std::string values = spec.substr(eq + 1);
+  if (values.find(':') != std::string::npos) {
+    a.values = range_values(spec, values);
+    return a;
+  }
+  std::stringstream words(values);
+  for (std::string w; std::getline(words, w, ',');) {
+    if (w.empty()) throw SweepError("--sweep " + spec + ": an empty value in the list");
+    a.values.push_back(w);
+  }
+  if (a.values.empty() || values.back() == ',')
+    throw SweepError("--sweep " + spec + ": an empty value in the list");
+  return a;
+}
+
+std::string SweepPoint::name() const {
+  std::string n;
+  for (const auto& [key, value] : values) {
+    n += (n.empty() ? "" : "__") + key + "_";
+    for (char ch : value) n += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' ||
+                                ch == '-' || ch == '+') ? ch : '_';
+  }
+  return n;
+}
+
+std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes) {
+  if (axes.empty()) throw SweepError("--sweep: give at least one KEY=VALUES");
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (axes[a].key == axes[b].key)
+        throw SweepError("--sweep: " + axes[a].key + " is swept twice");
+  std::vector<SweepPoint> points{{}};
+  for (const SweepAxis& axis : axes) {
+    std::vector<SweepPoint> next;
+    for (const SweepPoint& p : points)
+      for (const std::string& v : axis.values) {
+        SweepPoint q = p;
+        q.values.emplace_back(axis.key, v);
+        next.push_back(q);
+      }
+    points = next;
+  }
+  return points;
+}
+
+}  // namespace bubblebed
