@@ -28,6 +28,7 @@ add_library(bubblebed_cli STATIC
   stress_outputs.cpp
   sweep_command.cpp
   sweep_points.cpp
+  sweep_summary.cpp
 )
 # generated headers ("app/default_case.hpp") from the build tree
 target_include_directories(bubblebed_cli PUBLIC ${PROJECT_SOURCE_DIR}

@@ -22,6 +22,7 @@
 #include "app/study_command.hpp"
 #include "app/stress_map.hpp"
 #include "app/sweep_command.hpp"
+#include "app/sweep_summary.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/run/packing.hpp"
 #include "solver/run/run_advice.hpp"
@@ -176,6 +177,13 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
   CLI::App* stress = add_stress_subcommand(app, c, stress_options);
   SweepOptions sweep_options;
   CLI::App* sweep = add_sweep_subcommand(app, c, sweep_options);
+  auto* summarize = app.add_subcommand(
+      "summarize", "one table of every run of a sweep (SWEEP_DIR/summary.csv and .md: how each "
+                   "ended, frequencies, bed height, pressure drop, bubbles, momentum imbalance) "
+                   "and plots against the swept keys (summary_*.png)");
+  std::string summarize_dir;
+  summarize->add_option("sweep_dir", summarize_dir, "sweep directory (of bubblebed sweep)")
+      ->required();
   auto* show_case = app.add_subcommand(
       "case", "print the built-in default case file (TOML), or with --resolved the case "
               "resolved from a case file and options, every parameter included");
@@ -201,6 +209,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
     return app.exit(e, out, err) == 0 ? 0 : 2;
   }
   if (analyze->parsed()) return analyze_command(analyze_dir, out, err);
+  if (summarize->parsed()) return summarize_command(summarize_dir, out, err);
   if (show_case->parsed() && !resolved && !check) {
     out << default_case_toml();
     return 0;

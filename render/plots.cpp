@@ -136,7 +136,7 @@ void check(const std::vector<Series>& series, bool log_y) {
 // The linear range of the points widened by `pad` of its span at either end.
 // from_zero: the range starts at 0 (values >= 0, e.g. errors).
 void padded_range(vtkAxis* axis, const std::vector<Series>& series, bool x, double pad,
-                  bool from_zero = false) {
+                  bool from_zero = false, double headroom = 0.0) {
   double lo = from_zero ? 0.0 : std::numeric_limits<double>::infinity(), hi = -lo;
   if (from_zero) hi = 0.0;
   for (const Series& s : series)
@@ -148,7 +148,7 @@ void padded_range(vtkAxis* axis, const std::vector<Series>& series, bool x, doub
   // float: a span of 1e-6 of the value draws nothing)
   const double span = hi - lo > 1e-6 * std::abs(hi) ? hi - lo : 0.5 * std::max(std::abs(hi), 1e-12);
   axis->SetBehavior(vtkAxis::FIXED);
-  axis->SetRange(from_zero ? 0.0 : lo - pad * span, hi + pad * span);
+  axis->SetRange(from_zero ? 0.0 : lo - pad * span, hi + (pad + headroom) * span);
 }
 
 // One chart to a PNG; scatter: the axes padded around the points and the
@@ -167,7 +167,9 @@ void draw_chart(const std::string& path, const std::string& title, const std::st
   if (log_y) log_ticks(chart->GetAxis(vtkAxis::LEFT), series, pad);
   if (scatter) {
     padded_range(chart->GetAxis(vtkAxis::BOTTOM), series, true, pad);
-    if (!log_y) padded_range(chart->GetAxis(vtkAxis::LEFT), series, false, pad, true);
+    // linear: headroom for the legend in the upper right, a row per series
+    const double legend = 0.07 * static_cast<double>(series.size() + 1);
+    if (!log_y) padded_range(chart->GetAxis(vtkAxis::LEFT), series, false, pad, true, legend);
   }
   for (std::size_t i = 0; i < series.size(); ++i)
     add_series(chart, series[i], static_cast<int>(i), log_y);

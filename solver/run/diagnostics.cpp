@@ -15,6 +15,7 @@
 #include "solver/measures/circulation.hpp"
 #include "solver/measures/gas_flux.hpp"
 #include "solver/measures/probes.hpp"
+#include "solver/run/fluidization_curve.hpp"
 
 namespace bubblebed {
 
@@ -25,6 +26,7 @@ void measure_step(const Simulation& s, DiagnosticsRow& row) {
   const LineAverage line = line_average(g, eps, s.gas().p(), c.probe_height);
   row.solids_fraction_probe = line.solids_fraction;
   row.pressure_probe = line.pressure;
+  row.bed_pressure_drop = bed_pressure_drop(s);
   row.bubble_chord_probe = bubble_chord_fraction(g, eps, c.probe_height, c.bubble_porosity);
   const GasFluxByRegion flux = gas_flux_by_region(g, eps, s.gas().v(), c.probe_height,
                                                   c.emulsion_porosity, c.bubble_porosity);
@@ -77,6 +79,7 @@ std::vector<DiagnosticsColumn> diagnostics_columns(double probe_height) {
       {"solids_fraction_probe", "solids_fraction_" + probe, "%.6f", &R::solids_fraction_probe,
        mean},
       {"pressure_probe", "pressure_" + probe + "_Pa", "%.4f", &R::pressure_probe, mean},
+      {"bed_pressure_drop", "bed_pressure_drop_Pa", "%.4f", &R::bed_pressure_drop, mean},
       {"bed_height_top", "bed_height_top_m", "%.6f", &R::bed_height_top, instant},
       {"bed_height_p99", "bed_height_p99_m", "%.6f", &R::bed_height_p99, instant},
       {"bed_height_profile", "bed_height_profile_m", "%.6f", &R::bed_height_profile, instant},

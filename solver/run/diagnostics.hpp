@@ -31,6 +31,7 @@ struct DiagnosticsRow {
   double time = 0.0;                    // s, the end of the interval
   double solids_fraction_probe = 0.0;   // -, 1 - eps_g averaged over the line at probe_height
   double pressure_probe = 0.0;          // Pa, averaged over the same line
+  double bed_pressure_drop = 0.0;       // Pa, distributor less the gas column (run/fluidization_curve)
   double bubble_chord_probe = 0.0;      // -, fraction of the line in bubbles (measures/bubbles.hpp)
   double flux_emulsion = 0.0;           // m/s, superficial gas through the probe line, by
   double flux_intermediate = 0.0;       //   region (measures/gas_flux.hpp)

@@ -3,17 +3,21 @@
 // job list, the Slurm array script with each task run under
 // SLURM_ARRAY_TASK_ID, and here, where re-running resumes (a longer
 // end_time continues each run from its checkpoint) and a run a guard
-// stopped is reported with its message and not run again.
+// stopped is reported with its message and not run again; and the summary
+// of a sweep.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 
 #include "app/sweep_command.hpp"
 #include "app/sweep_points.hpp"
+#include "app/sweep_summary.hpp"
 #include "solver/run/checkpoint.hpp"
 
 using namespace bubblebed;
@@ -181,4 +185,59 @@ TEST(Sweep, HereReportsTheGuardAndResumesFromCheckpoints) {
   EXPECT_NE(out2.str().find("inlet_velocity_200__coupling_decoupled: cfl: gas CFL"),
             std::string::npos)
       << out2.str();
+}
+
+// `bubblebed summarize` over a sweep of the small bed, 3 s each (the steady
+// part t >= 2 s is 1 s): how each run ended, and two figures a law fixes.
+// The coupled scheme puts the sum of the particle drags into the gas, so
+// its momentum imbalance is zero to round-off (Newton's third law); in a
+// fluidized bed the gas carries the bed's buoyant weight, so the bed
+// pressure drop over the weight is 1 when the bed is fluidized (U = 0.9
+// m/s; this bed's 1 s mean measured 1.039: the bound 10% is the spread of a
+// 100-particle bed's bubbling, not a fit) and below 1 while part of the
+// bed still rests on the distributor (U = 0.25 m/s, below U_mf).
+TEST(Sweep, SummarizeTablesEveryRunAndPlotsAgainstTheSweptKey) {
+  const std::string dir = "sweep_summary";
+  fs::remove_all(dir);
+  Case c = small_bed(dir);
+  c.end_time = 3.0;
+  c.checkpoint_interval = 1.0;
+  SweepOptions o = small_sweep(dir, "local");
+  o.sweeps = {"coupling=coupled,decoupled", "inlet_velocity=0.25,0.9,200"};
+  std::ostringstream out, err;
+  ASSERT_EQ(sweep_command(c, o, out, err), 0) << err.str();
+  std::ostringstream sout, serr;
+  ASSERT_EQ(summarize_command(dir, sout, serr), 0) << serr.str();
+  std::ifstream in(fs::path(dir) / "summary.csv");
+  std::string header, line;
+  std::getline(in, header);
+  std::map<std::string, std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string x; std::getline(s, x, ',');) cells.push_back(x);
+    rows[cells[0] + "/" + cells[1]] = cells;
+  }
+  ASSERT_EQ(rows.size(), 6u);
+  const auto column = [&](const std::string& name) {
+    std::stringstream s(header);
+    int k = 0;
+    for (std::string x; std::getline(s, x, ','); ++k)
+      if (x == name) return k;
+    return -1;
+  };
+  const int drop = column("pressure_drop_over_weight"), imbalance = column("imbalance_over_drag");
+  ASSERT_GT(drop, 0);
+  ASSERT_GT(imbalance, 0);
+  EXPECT_EQ(rows["coupled/0.9"][2], "finished");
+  EXPECT_EQ(rows["decoupled/200"][2], "stopped");
+  EXPECT_NE(rows["decoupled/200"].back().find("gas CFL"), std::string::npos);
+  EXPECT_NEAR(std::stod(rows["coupled/0.9"][drop]), 1.0, 0.1);
+  EXPECT_LT(std::stod(rows["coupled/0.25"][drop]), 0.9);
+  EXPECT_LT(std::fabs(std::stod(rows["coupled/0.9"][imbalance])), 1e-12);
+  EXPECT_GT(std::fabs(std::stod(rows["decoupled/0.9"][imbalance])), 0.01);  // the decoupled model's
+  EXPECT_EQ(rows["coupled/200"][drop], "nan");  // a stopped run is not measured
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "summary.md"));
+  EXPECT_TRUE(fs::exists(fs::path(dir) / "summary_pressure_drop_over_weight.png"));
+  EXPECT_NE(sout.str().find("6 runs"), std::string::npos) << sout.str();
 }
