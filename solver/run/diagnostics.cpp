@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "solver/config/case.hpp"
 #include "solver/measures/bed_height.hpp"
 #include "solver/util/durable_file.hpp"
 #include "solver/measures/bubbles.hpp"
@@ -123,7 +124,11 @@ DiagnosticsFile::DiagnosticsFile(const std::string& path, double probe_height, b
   if (append) {
     std::ifstream in(path);
     std::string line;
-    std::getline(in, line);  // header
+    std::getline(in, line);  // header: the columns this version writes, or refuse
+    if (line + "\n" != start)
+      throw CaseError("--restart: " + path + " has other columns than this bubblebed writes (a "
+                      "run of another version): its rows would not line up; continue it with "
+                      "the bubblebed that made it, or start anew (--overwrite)");
     // (a row cut short by a failed write has fewer columns: dropped)
     const auto commas = static_cast<std::ptrdiff_t>(columns_.size()) - 1;
     while (std::getline(in, line))

@@ -146,6 +146,22 @@ TEST(RunCommand, BadRunOptionsAreRejected) {
 // checkpoint holds the case it was made with; a difference is refused,
 // naming each key with both values, and nothing is written; end_time may
 // change and takes effect.
+// A run whose diagnostics have other columns (another version's): a
+// restart would append rows that do not line up; refused, the file kept.
+TEST(RunCommand, RestartRefusesDiagnosticsOfOtherColumns) {
+  fs::remove_all("small_run");
+  ASSERT_EQ(bubblebed_cli({"run", "--end_time", "0.002"}).code, 0);
+  std::string diag = file_bytes("small_run/run/diagnostics.csv");
+  const std::size_t at = diag.find(",bed_pressure_drop_Pa");
+  ASSERT_NE(at, std::string::npos);
+  diag.erase(at, 21);
+  std::ofstream("small_run/run/diagnostics.csv", std::ios::binary) << diag;
+  const Outcome o = bubblebed_cli({"run", "--restart", "--end_time", "0.004"});
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("has other columns than this bubblebed writes"), std::string::npos) << o.err;
+  EXPECT_EQ(file_bytes("small_run/run/diagnostics.csv"), diag);
+}
+
 TEST(RunCommand, RestartRefusesAnotherCaseNamingTheKeys) {
   fs::remove_all("small_run");
   ASSERT_EQ(bubblebed_cli({"run", "--end_time", "0.002"}).code, 0);
