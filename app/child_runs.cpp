@@ -29,7 +29,8 @@ pid_t start_child(const ChildJob& job) {
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("cannot start a child process (fork failed)");
   if (pid == 0) {
-    const int fd = open(job.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd =
+        open(job.log.c_str(), O_WRONLY | O_CREAT | (job.append_log ? O_APPEND : O_TRUNC), 0644);
     if (fd >= 0) {
       dup2(fd, 1);
       dup2(fd, 2);

@@ -13,6 +13,7 @@ namespace bubblebed {
 struct ChildJob {
   std::vector<std::string> argv;  // argv[0]: the program
   std::string log;                // file for stdout and stderr
+  bool append_log = false;        // append to it (a resumed run's earlier log kept), else replace
 };
 
 struct ChildResult {

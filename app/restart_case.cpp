@@ -34,14 +34,16 @@ std::map<std::string, std::string> toml_values(const std::string& text) {
 
 std::vector<RestartDifference> restart_differences(const std::string& run_case_toml,
                                                    const Case& given) {
-  const auto run = toml_values(run_case_toml), now = toml_values(to_toml(given));
+  const auto run = toml_values(run_case_toml), now = toml_values(to_toml(given)),
+             defaults = toml_values(to_toml(Case{}));
   std::vector<RestartDifference> out;
   Case order;
   for_each_case_field(order, [&](const char* name, const auto&, const auto&) {
     const auto r = run.find(name);
     const std::string run_value = r == run.end() ? "(absent)" : r->second;
     const std::string given_value = now.at(name);
-    if (run_value == given_value) return;
+    // a key newer than the run's version, at its default: the run had it so
+    if (run_value == given_value || (r == run.end() && given_value == defaults.at(name))) return;
     const bool free = std::find_if(std::begin(kRestartChangeable), std::end(kRestartChangeable),
                                    [&](const char* k) { return std::string(k) == name; }) !=
                       std::end(kRestartChangeable);

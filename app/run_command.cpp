@@ -252,6 +252,9 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
       return 3;
     }
     start = fs::exists(checkpoint) ? RunStart::Restart : RunStart::Overwrite;
+    if (start == RunStart::Overwrite && fs::exists(diagnostics))
+      out << "run: --resume: no checkpoint in " << c.run_dir
+          << " to continue from: starting afresh (its diagnostics, series and frames replaced)\n";
   }
   const bool restart = start == RunStart::Restart || start == RunStart::RestartWithChanges;
   if (restart && !fs::exists(checkpoint)) {
@@ -268,7 +271,6 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   }
   if (start == RunStart::Overwrite)
     for (const char* old : {"particles", "fields", "frames"}) fs::remove_all(dir / old);
-  fs::remove(dir / kStoppedFile);
   fs::create_directories(dir);
   write_file_durably((dir / "case.toml").string(), to_toml(c), "case");
   const ModuleParameters m = module_parameters(c);
@@ -286,6 +288,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
                            restart);
   OutputObserver output(c, sim, restart);
   if (!restart) output.after_step(sim);  // the state at t = 0
+  fs::remove(dir / kStoppedFile);  // the run goes on: no longer stopped
   PeriodicCheckpoint checkpoints(checkpoint, steps_per_interval(c.checkpoint_interval, c.cfd_dt),
                                  end);
   ProgressObserver progress(c, sim.steps(), end, err);

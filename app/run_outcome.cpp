@@ -48,13 +48,16 @@ RunOutcome classify_outcome(int exit_code, int signal, bool timed_out, const std
     time_and_step(o.detail, o.time_s, o.step);
     const std::pair<const char*, const char*> kinds[] = {
         {"particle overlap", "overlap"}, {"gas CFL", "cfl"}, {"SIMPLER", "simpler"},
-        {"outside the domain", "outside"}, {"not finite", "not_finite"}};
+        {"outside the domain", "outside"}, {"non-finite", "not_finite"}};
     o.kind = "unexplained";
     for (const auto& [text, kind] : kinds)
       if (o.detail.find(text) != std::string::npos) {
         o.kind = kind;
         break;
       }
+  } else if (exit_code == 4) {
+    o.kind = "output_failed";  // a full disk, an unwritable run_dir: not the code's defect
+    o.detail = said;
   } else {
     o.kind = "unexplained";
     o.detail = "exit " + std::to_string(exit_code) + (said.empty() ? "" : ": " + said);

@@ -6,6 +6,7 @@
 //   overlap, cfl, simpler,   a guard stopped it (run/guards.hpp), at its
 //   not_finite, outside      time and step;
 //   refused                  the case was refused (exit 2: bad input);
+//   output_failed            a write failed (exit 4: a full disk);
 //   crash, hang, unexplained a defect: a signal, past the wall limit, any
 //                            other exit.
 #pragma once

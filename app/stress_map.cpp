@@ -44,11 +44,11 @@ std::vector<DemStep> dem_steps(const Case& c, const std::string& list) {
   std::stringstream words(list);
   const Derived d = derive(c);
   const double largest = std::min(d.contact_time_pair, d.contact_time_wall) / 10.0;
-  const double multiple = std::floor(c.cfd_dt / largest);  // 0: one substep of cfd_dt
+  const double multiple = std::floor(c.cfd_dt / largest);  // 0: cfd_dt < t_c/10
   for (std::string w; std::getline(words, w, ',');)
     v.push_back(w != "max" ? DemStep{c.dem_dt * parse_numbers("--dem_dt_factors", w).at(0), c.cfd_dt}
                 : multiple >= 1.0 ? DemStep{largest, multiple * largest}
-                                  : DemStep{largest, c.cfd_dt});
+                                  : DemStep{c.cfd_dt, c.cfd_dt});  // one substep
   if (v.empty()) throw std::invalid_argument("--dem_dt_factors is empty");
   return v;
 }

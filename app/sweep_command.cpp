@@ -12,10 +12,14 @@
 #include "app/case_options.hpp"
 #include "app/child_runs.hpp"
 #include "app/pack_command.hpp"
+#include "app/restart_case.hpp"
+#include "app/run_command.hpp"
 #include "app/run_outcome.hpp"
+#include "app/run_snapshot.hpp"
 #include "app/study_output.hpp"
 #include "app/sweep_points.hpp"
 #include "solver/config/case_fields.hpp"
+#include "solver/run/checkpoint.hpp"
 #include "solver/run/module_parameters.hpp"
 
 namespace bubblebed {
@@ -60,7 +64,8 @@ Case point_case(const Case& base, const SweepPoint& p) {
   }
   try {
     c.validate();
-  } catch (const CaseError& e) {
+    output_options(c);  // render's names: output_fields, frame_scenes, frame_colour
+  } catch (const std::exception& e) {
     throw SweepError("sweep point " + p.name() + ": " + e.what());
   }
   return c;
@@ -100,7 +105,7 @@ void write_job_files(const SweepOptions& o, const fs::path& dir,
   std::string jobs;
   for (const PlannedRun& r : runs) {
     for (const std::string& a : run_argv(program, r, threads)) jobs += quoted(a) + " ";
-    jobs += "> " + quoted((r.run_dir / "log.txt").string()) + " 2>&1\n";
+    jobs += ">> " + quoted((r.run_dir / "log.txt").string()) + " 2>&1\n";
   }
   write_text(dir / "jobs.txt", jobs);
   if (engine == SweepEngine::Parallel) {
@@ -118,7 +123,7 @@ void write_job_files(const SweepOptions& o, const fs::path& dir,
     << "#SBATCH --job-name=bubblebed-sweep\n"
     << "#SBATCH --array=0-" << runs.size() - 1 << "%" << o.jobs << "\n"
     << "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=" << threads << "\n"
-    << "#SBATCH --output=" << (dir / "slurm-%A_%a.out").string() << "\n"
+    << "#SBATCH --output=\"" << (dir / "slurm-%A_%a.out").string() << "\"\n"
     << "set -euo pipefail\n"
     << "line=\"$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " << quoted((dir / "jobs.txt").string())
     << ")\"\n"
@@ -148,32 +153,25 @@ std::string read_all(const fs::path& file) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// The local engine: N at a time; returns the exit code.
-int run_here(const SweepOptions& o, const fs::path& dir, const std::vector<PlannedRun>& runs,
-             const std::string& program, int threads, std::ostream& out) {
-  std::vector<ChildJob> jobs;
-  for (const PlannedRun& r : runs)
-    jobs.push_back({run_argv(program, r, threads), (r.run_dir / "log.txt").string()});
-  out << "sweep: " << runs.size() << " runs, " << o.jobs << " at a time, " << threads
-      << " thread(s) each, into " << (dir / "runs").string() << std::endl;
-  std::vector<RunOutcome> outcomes(runs.size());
-  std::size_t done = 0;
-  int defects = 0, interrupted = 0;
-  run_children(jobs, o.jobs, o.wall_limit_s, [&](std::size_t k, const ChildResult& res) {
-    const PlannedRun& r = runs[k];
-    RunOutcome s = classify_outcome(res.exit_code, res.signal, res.timed_out,
-                                    read_all(r.run_dir / "log.txt"));
-    s.wall_s = res.wall_s;
-    if (res.exit_code == 130) s = {"interrupted", "resumes from its checkpoint next time"};
-    if (s.kind == "finished") run_extremes(r.run_dir / "diagnostics.csv", s);
-    write_outcome(r.run_dir / "outcome.csv", s);
-    outcomes[k] = s;
-    defects += is_defect(s);
-    interrupted += s.kind == "interrupted";
-    out << "sweep: " << ++done << "/" << runs.size() << " " << r.point.name() << ": " << s.kind
-        << (s.kind == "finished" || s.detail.empty() ? "" : ": " + s.detail) << " ("
-        << format("%.0f", res.wall_s) << " s wall)" << std::endl;
-  });
+// A run that needs no running: finished (its checkpoint at end_time) or
+// stopped by a guard; its outcome as recorded, or as inferred.
+bool already_ended(const PlannedRun& r, RunOutcome& s) {
+  const fs::path cp = r.run_dir / "checkpoint.bbck";
+  const bool stopped = fs::exists(r.run_dir / kStoppedFile);
+  bool finished = false;
+  try {
+    finished = !stopped && fs::exists(cp) &&
+               read_checkpoint_info(cp.string()).header.time >= r.c.end_time - 0.5 * r.c.cfd_dt;
+  } catch (const std::exception&) {
+    return false;  // a damaged checkpoint: the run says so
+  }
+  if (!stopped && !finished) return false;
+  if (!read_outcome(r.run_dir / "outcome.csv", s)) s.kind = stopped ? "stopped" : "finished";
+  return true;
+}
+
+void write_sweep_tables(const fs::path& dir, const std::vector<PlannedRun>& runs,
+                        const std::vector<RunOutcome>& outcomes) {
   std::string csv = "name,outcome,time_s,wall_s,detail\n",
               md = "| run | outcome | t [s] | wall [s] | detail |\n| --- | --- | --- | --- | --- |\n";
   for (std::size_t k = 0; k < runs.size(); ++k) {
@@ -188,9 +186,92 @@ int run_here(const SweepOptions& o, const fs::path& dir, const std::vector<Plann
   }
   write_text(dir / "sweep.csv", csv);
   write_text(dir / "sweep.md", md);
+}
+
+// The local engine: N at a time (a run that ended before is not started
+// again); returns the exit code: 130 interrupted, 5 a defect, 2 a run
+// refused, else 0 (runs a guard stopped included).
+int run_here(const SweepOptions& o, const fs::path& dir, const std::vector<PlannedRun>& runs,
+             const std::string& program, int threads, std::ostream& out) {
+  std::vector<RunOutcome> outcomes(runs.size());
+  std::vector<ChildJob> jobs;
+  std::vector<std::size_t> job_run;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (already_ended(runs[k], outcomes[k])) {
+      out << "sweep: " << runs[k].point.name() << ": " << outcomes[k].kind
+          << (outcomes[k].detail.empty() ? "" : ": " + outcomes[k].detail)
+          << " (ended before: not run again)\n";
+      continue;
+    }
+    jobs.push_back({run_argv(program, runs[k], threads), (runs[k].run_dir / "log.txt").string(), true});
+    job_run.push_back(k);
+  }
+  out << "sweep: " << runs.size() << " runs, " << jobs.size() << " to run, " << o.jobs
+      << " at a time, " << threads << " thread(s) each, into " << (dir / "runs").string()
+      << std::endl;
+  std::size_t done = 0;
+  int defects = 0, interrupted = 0, refused = 0;
+  run_children(jobs, o.jobs, o.wall_limit_s, [&](std::size_t j, const ChildResult& res) {
+    const PlannedRun& r = runs[job_run[j]];
+    RunOutcome& s = outcomes[job_run[j]];
+    s = classify_outcome(res.exit_code, res.signal, res.timed_out, read_all(r.run_dir / "log.txt"));
+    s.wall_s = res.wall_s;
+    if (res.exit_code == 130) {
+      s.kind = "interrupted";
+      s.detail = "resumes from its checkpoint next time";
+    }
+    if (s.kind == "finished") run_extremes(r.run_dir / "diagnostics.csv", s);
+    write_outcome(r.run_dir / "outcome.csv", s);
+    defects += is_defect(s);
+    interrupted += s.kind == "interrupted";
+    refused += s.kind == "refused";
+    out << "sweep: " << ++done << "/" << jobs.size() << " " << r.point.name() << ": " << s.kind
+        << (s.kind == "finished" || s.detail.empty() ? "" : ": " + s.detail) << " ("
+        << format("%.0f", res.wall_s) << " s wall)" << std::endl;
+  });
+  write_sweep_tables(dir, runs, outcomes);
   out << "sweep: wrote " << (dir / "sweep.md").string() << " and sweep.csv\n";
   if (interrupted > 0) return 130;
-  return defects > 0 ? 5 : 0;
+  if (defects > 0) return 5;
+  return refused > 0 ? 2 : 0;
+}
+
+// The case a run or a packed bed of this directory was made with ("" if none).
+std::string case_in_place(const fs::path& run_dir, const fs::path& pack) {
+  if (pack.empty()) return read_all(run_dir / "case.toml");
+  try {
+    return fs::exists(pack) ? read_checkpoint_info(pack.string()).case_toml : "";
+  } catch (const std::exception&) {
+    return "";  // damaged, or version 3 without its case: load_or_pack says so
+  }
+}
+
+// Where a run or a packed bed already in the sweep directory was made
+// with another case than the point's (the base case changed since), said
+// naming the keys; true if any.
+bool another_case_in_place(const std::vector<PlannedRun>& runs, std::ostream& err) {
+  bool any = false;
+  std::set<std::string> packs_seen;
+  const auto differ = [&](const std::string& what, const std::string& toml, const Case& c,
+                          bool packing_only) {
+    if (toml.empty()) return;
+    for (const RestartDifference& d : restart_differences(toml, c)) {
+      if (d.takes_effect || (packing_only && !changes_packing(d.key))) continue;
+      if (!any)
+        err << "error: the sweep directory holds runs or packed beds of another case (the base "
+               "case changed since): choose another --sweep_dir, or remove them\n";
+      any = true;
+      err << "  " << what << ": " << d.key << " = " << d.given_value << " now, " << d.run_value
+          << " in it\n";
+    }
+  };
+  for (const PlannedRun& r : runs) {
+    differ(r.point.name(), case_in_place(r.run_dir, {}), r.c, false);
+    if (packs_seen.insert(r.c.pack_file).second)
+      differ(fs::path(r.c.pack_file).filename().string(), case_in_place({}, r.c.pack_file), r.c,
+             true);
+  }
+  return any;
 }
 
 }  // namespace
@@ -206,7 +287,12 @@ int sweep_command(const Case& c, const SweepOptions& o, std::ostream& out, std::
     err << "error: " << e.what() << "\n";
     return 2;
   }
-  const int threads = c.threads > 0 ? c.threads : std::max(1, omp_get_num_procs() / o.jobs);
+  // here: the cores split between the runs; a cluster's task: one thread
+  // unless --threads says otherwise
+  const int threads = c.threads > 0                ? c.threads
+                      : engine == SweepEngine::Slurm ? 1
+                                                     : std::max(1, omp_get_num_procs() / o.jobs);
+  if (another_case_in_place(runs, err)) return 2;
   std::set<std::string> packed;
   fs::create_directories(dir / "cases");
   for (const PlannedRun& r : runs) {

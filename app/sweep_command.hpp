@@ -2,9 +2,12 @@
 // its keys (app/sweep_points.hpp), one run directory per point,
 // SWEEP_DIR/runs/NAME, its resolved case in SWEEP_DIR/cases/NAME.toml. The
 // packed bed is made once per distinct packing and shared. Each point is
-// `bubblebed run --resume --case SWEEP_DIR/cases/NAME.toml --threads T`, so
-// re-running a sweep skips finished runs, resumes interrupted ones from
-// their checkpoints and does not run a guard-stopped one again. Engines:
+// `bubblebed run --resume --case SWEEP_DIR/cases/NAME.toml --threads T`
+// (its output appended to RUN_DIR/log.txt), so re-running a sweep resumes
+// interrupted runs from their checkpoints, continues finished ones to a
+// longer end_time and does not run a guard-stopped one again (the local
+// engine does not start those at all). Runs or packed beds of another base
+// case in SWEEP_DIR are refused, naming the keys. Engines:
 //   local     N at a time here (child processes, threads split between
 //             them), a failed run reported with its guard's message, the
 //             rest going on; SWEEP_DIR/sweep.csv and .md list the outcomes;

@@ -1,5 +1,6 @@
 #include "app/sweep_points.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -35,19 +36,22 @@ std::vector<std::string> range_values(const std::string& spec, const std::string
   std::vector<std::string> parts;
   std::stringstream words(range);
   for (std::string w; std::getline(words, w, ':');) parts.push_back(w);
-  if (parts.size() != 3)
+  if (parts.size() != 3 || std::count(range.begin(), range.end(), ':') != 2)
     throw SweepError("--sweep " + spec + ": a range is FIRST:LAST:STEP (e.g. 0.5:1.5:0.1)");
   const double first = number(spec, parts[0]), last = number(spec, parts[1]),
                step = number(spec, parts[2]);
+  if (step == 0.0) throw SweepError("--sweep " + spec + ": STEP must not be 0");
   const double n = std::floor((last - first) / step + 1e-9);
-  if (!(step != 0.0) || !(n >= 0.0) || n >= kMaxRangeValues)
+  if (!(n >= 0.0) || n >= kMaxRangeValues)
     throw SweepError("--sweep " + spec + ": the range from " + parts[0] + " to " + parts[1] +
                      " in steps of " + parts[2] + " is empty or has more than " +
                      std::to_string(kMaxRangeValues) + " values");
   std::vector<std::string> v;
   for (long k = 0; k <= static_cast<long>(n); ++k) {
+    double x = first + static_cast<double>(k) * step;
+    if (std::fabs(x) < 1e-9 * std::fabs(step)) x = 0.0;  // 0.3:0:-0.1 ends at 0, not -5.6e-17
     char s[40];
-    std::snprintf(s, sizeof s, "%.10g", first + static_cast<double>(k) * step);
+    std::snprintf(s, sizeof s, "%.10g", x);
     v.push_back(s);
   }
   return v;
@@ -117,6 +121,12 @@ std::vector<SweepPoint> sweep_points(const std::vector<SweepAxis>& axes) {
       }
     points = next;
   }
+  for (std::size_t a = 0; a < points.size(); ++a)
+    for (std::size_t b = 0; b < a; ++b)
+      if (points[a].name() == points[b].name())
+        throw SweepError("--sweep: two points share the run directory " + points[a].name() +
+                         " (a value given twice, or values that differ only in characters a "
+                         "directory name cannot hold)");
   return points;
 }
 

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "analysis/csv_table.hpp"
+#include "analysis/steady_analysis.hpp"
 #include "app/analyze_command.hpp"
 #include "app/case_file.hpp"
 #include "app/run_command.hpp"
+#include "app/run_outcome.hpp"
 #include "app/study_output.hpp"
 #include "render/plots.hpp"
 #include "solver/config/derived.hpp"
@@ -23,7 +25,6 @@ namespace bubblebed {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr double kSteadyFrom = 2.0;  // s, analyze's steady part
 
 struct SweepRun {
   std::string name;
@@ -78,7 +79,7 @@ double found(const std::map<std::string, double>& f, const std::string& key) {
   return it->second;
 }
 
-// The mean of column `name` over t >= kSteadyFrom (NaN when absent).
+// The mean of column `name` over t >= kSteadyStart (NaN when absent).
 double steady_mean(const CsvTable& t, const std::string& name) {
   const std::vector<double>* time = t.find("t_s");
   const std::vector<double>* v = t.find(name);
@@ -86,12 +87,20 @@ double steady_mean(const CsvTable& t, const std::string& name) {
   double sum = 0.0;
   long n = 0;
   for (std::size_t k = 0; k < v->size(); ++k)
-    if ((*time)[k] >= kSteadyFrom) sum += (*v)[k], ++n;
+    if ((*time)[k] >= kSteadyStart) sum += (*v)[k], ++n;
   return n > 0 ? sum / static_cast<double>(n) : std::nan("");
 }
 
-// How the run in `dir` ended, from what it left.
+// How the run in `dir` ended: as the local engine recorded it
+// (outcome.csv), else from what it left.
 void read_outcome_of(const fs::path& dir, const Case& c, SweepRun& r) {
+  RunOutcome recorded;
+  if (read_outcome(dir / "outcome.csv", recorded) && recorded.kind != "finished" &&
+      recorded.kind != "interrupted" && !fs::exists(dir / kStoppedFile)) {
+    r.outcome = recorded.kind;  // refused, output_failed, a defect
+    r.detail = recorded.detail;
+    return;
+  }
   if (std::ifstream stopped{dir / kStoppedFile}) {
     std::string said;
     std::getline(stopped, said);
@@ -229,12 +238,27 @@ int summarize_command(const std::string& sweep_dir, std::ostream& out, std::ostr
   const std::vector<std::string> header = split(line);
   const std::vector<std::string> keys(header.begin() + 1, header.end());
   std::vector<SweepRun> runs;
-  while (std::getline(points, line)) {
+  for (int row = 2; std::getline(points, line); ++row) {
     const auto c = split(line);
-    SweepRun r{c.at(0), {c.begin() + 1, c.end()}, "", "", {}};
-    const Case run_case = read_case_file((dir / "cases" / (r.name + ".toml")).string());
-    read_outcome_of(dir / "runs" / r.name, run_case, r);
-    measure(dir / "runs" / r.name, run_case, r, err);
+    if (line.empty()) continue;
+    if (c.size() != header.size()) {
+      err << "error: " << (dir / "points.csv").string() << ":" << row << ": " << c.size()
+          << " cells, the header has " << header.size() << "\n";
+      return 2;
+    }
+    SweepRun r{c[0], {c.begin() + 1, c.end()}, "", "", {}};
+    // the case the run was made with, else the one it is to be made with
+    const fs::path run = dir / "runs" / r.name, made = run / "case.toml";
+    try {
+      const Case run_case = read_case_file(
+          (fs::exists(made) ? made : dir / "cases" / (r.name + ".toml")).string());
+      read_outcome_of(run, run_case, r);
+      measure(run, run_case, r, err);
+    } catch (const std::exception& e) {
+      r.outcome = "unreadable";
+      r.detail = e.what();
+      for (const Column& col : kColumns) r.figure[col.name] = std::nan("");
+    }
     runs.push_back(r);
   }
   write_tables(dir, keys, runs);

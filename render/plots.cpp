@@ -151,8 +151,10 @@ void padded_range(vtkAxis* axis, const std::vector<Series>& series, bool x, doub
   axis->SetRange(from_zero ? 0.0 : lo - pad * span, hi + (pad + headroom) * span);
 }
 
-// One chart to a PNG; scatter: the axes padded around the points and the
-// legend in the lower left corner (cost against error: the empty corner).
+// One chart to a PNG; scatter: the axes padded around the points (a linear
+// y axis from 0 when no point is negative, with headroom for the legend in
+// the upper right), a log one with the legend in the lower left corner
+// (cost against error: the empty corner).
 void draw_chart(const std::string& path, const std::string& title, const std::string& x_label,
                 const std::string& y_label, const std::vector<Series>& series, int width,
                 int height, bool log_y, bool scatter) {
@@ -169,7 +171,10 @@ void draw_chart(const std::string& path, const std::string& title, const std::st
     padded_range(chart->GetAxis(vtkAxis::BOTTOM), series, true, pad);
     // linear: headroom for the legend in the upper right, a row per series
     const double legend = 0.07 * static_cast<double>(series.size() + 1);
-    if (!log_y) padded_range(chart->GetAxis(vtkAxis::LEFT), series, false, pad, true, legend);
+    bool non_negative = true;
+    for (const Series& s : series)
+      for (double y : s.y) non_negative = non_negative && y >= 0.0;
+    if (!log_y) padded_range(chart->GetAxis(vtkAxis::LEFT), series, false, pad, non_negative, legend);
   }
   for (std::size_t i = 0; i < series.size(); ++i)
     add_series(chart, series[i], static_cast<int>(i), log_y);

@@ -3,7 +3,8 @@
 # a Slurm controller and node daemon on localhost with a configuration of
 # its own (SLURM_CONF under the work directory; /etc/slurm is not touched),
 # submits `bubblebed sweep --engine slurm`'s array job with `sbatch --wait`,
-# checks how each run ended and stops the daemons. Needs root and the Debian
+# checks how each run ended and stops the Slurm daemons (munge is left
+# running). Needs root and the Debian
 # packages slurm-wlm and munge (not installed by install-deps: not in CI).
 # Usage: scripts/slurm_sweep.sh [WORK_DIR]   (default out/slurm_sweep)
 set -euo pipefail
@@ -14,7 +15,11 @@ for tool in sbatch slurmctld slurmd munged; do
   command -v "$tool" > /dev/null || { echo "slurm_sweep: $tool not found (apt-get install slurm-wlm munge)"; exit 2; }
 done
 [ -x "$app" ] || { echo "slurm_sweep: no $app (build first: scripts/build.sh)"; exit 2; }
-rm -rf "$work"; mkdir -p "$work/slurm/state" "$work/slurm/spool"
+# only a directory this script made (its marker) is emptied
+if [ -e "$work" ] && [ ! -e "$work/.slurm_sweep" ]; then
+  echo "slurm_sweep: $work exists and is not this script's: give a new WORK_DIR"; exit 2
+fi
+rm -rf "$work"; mkdir -p "$work/slurm/state" "$work/slurm/spool"; touch "$work/.slurm_sweep"
 export SLURM_CONF="$work/slurm/slurm.conf"
 cpus="$(nproc)"
 cat > "$SLURM_CONF" <<CONF
@@ -38,10 +43,23 @@ SlurmdLogFile=$work/slurm/slurmd.log
 NodeName=localhost CPUs=$cpus State=UNKNOWN
 PartitionName=local Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 CONF
-pgrep -x munged > /dev/null || { mkdir -p /run/munge; chown munge:munge /run/munge; runuser -u munge -- munged; }
-slurmctld -i
-slurmd
-trap 'kill $(cat "$work/slurm/slurmd.pid" "$work/slurm/slurmctld.pid" 2> /dev/null) 2> /dev/null || true' EXIT
+daemons=""
+stop_daemons() {
+  if [ -n "$daemons" ]; then
+    kill $daemons 2> /dev/null || true
+    sleep 2
+    kill -9 $daemons 2> /dev/null || true
+  fi
+}
+trap stop_daemons EXIT
+# munge: started unless it answers (and left running: other users may need it)
+if ! munge -n > /dev/null 2>&1; then
+  mkdir -p /run/munge; chown munge:munge /run/munge; rm -f /run/munge/munge.socket.2
+  runuser -u munge -- munged --force
+  for _ in $(seq 20); do munge -n > /dev/null 2>&1 && break; sleep 0.5; done
+fi
+slurmctld -D -i > /dev/null 2>&1 & daemons="$!"
+slurmd -D > /dev/null 2>&1 & daemons="$daemons $!"
 for _ in $(seq 30); do sinfo -h -o %T 2> /dev/null | grep -q idle && break; sleep 1; done
 sinfo
 start=$(date +%s)

@@ -34,8 +34,8 @@ constexpr double kImpactSpeedPerU = 1.5;
 // (inlet_ramp_time = 0) stops on the overlap guard at the lid [measured,
 // the stability map of issue 13, README]: the start-up slug of the paper's
 // bed struck the lid at 0.2 s at U = 3 m/s with k_n = 200, 1200 and 3400
-// N/m (at 6.7 m/s = 2.2 U, from the 10.5% of the stiffest), and in a
-// domain twice as tall; at 2 m/s with k_n = 1200 N/m it only touched it
+// N/m (at 6.7 m/s = 2.2 U or more, from the 10.5% of the stiffest), and at
+// 0.41 s in a domain twice as tall; at 2 m/s with k_n = 1200 N/m it only touched it
 // (5.0%, finished); a 0.5 s ramp held 3 m/s with 1200 N/m. The midpoint.
 constexpr double kUnrampedLidInlet = 2.5;  // m/s
 // The gas CFL number above which the advisor warns (the guard stops at 1).

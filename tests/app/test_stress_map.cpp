@@ -73,6 +73,12 @@ TEST(StressMap, OutcomesNamedFromTheExitAndTheLog) {
   EXPECT_EQ(classify_outcome(-1, 11, false, "").kind, "crash");
   EXPECT_EQ(classify_outcome(-1, 0, true, "").kind, "hang");
   EXPECT_EQ(classify_outcome(1, 0, false, "").kind, "unexplained");
+  EXPECT_EQ(classify_outcome(3, 0, false, "error: run stopped: non-finite gas pressure at t = 0.1 "
+                                          "s (step 2000); no checkpoint yet")
+                .kind,
+            "not_finite");
+  EXPECT_EQ(classify_outcome(4, 0, false, "error: run stopped at t = 0.2 s: cannot write").kind,
+            "output_failed");
   EXPECT_EQ(classify_outcome(3, 0, false, "error: run stopped: something new at t = 1 s").kind,
             "unexplained");
 }

@@ -92,6 +92,8 @@ TEST(SweepPoints, ListsRangesAndEveryCombination) {
   EXPECT_EQ(u.values[10], "1.5");
   EXPECT_EQ(parse_sweep_axis("inlet_velocity=1.5:0.5:-0.5").values,
             (std::vector<std::string>{"1.5", "1", "0.5"}));
+  // through 0: 0, not the round-off -5.55e-17
+  EXPECT_EQ(parse_sweep_axis("inlet_ramp_time=0.3:0:-0.1").values.back(), "0");
   const SweepAxis l = parse_sweep_axis("kernel_lambda=0.8,1.12,1.5");
   const auto points = sweep_points({parse_sweep_axis("coupling=decoupled,coupled"), l});
   ASSERT_EQ(points.size(), 6u);
@@ -107,14 +109,15 @@ TEST(SweepPoints, BadAxesAreRefusedNamingThem) {
   EXPECT_NE(error_of("run_dir=a,b").find("set by the sweep itself"), std::string::npos);
   EXPECT_NE(error_of("kernel_lambda=0.8,,1.5").find("an empty value"), std::string::npos);
   EXPECT_NE(error_of("kernel_lambda=0.8,").find("an empty value"), std::string::npos);
-  EXPECT_NE(error_of("kernel_lambda=0.5:1.5:0").find("is empty or has more than"),
-            std::string::npos);
+  EXPECT_NE(error_of("kernel_lambda=0.5:1.5:0").find("STEP must not be 0"), std::string::npos);
+  EXPECT_NE(error_of("kernel_lambda=1:2:0.1:").find("FIRST:LAST:STEP"), std::string::npos);
   EXPECT_NE(error_of("kernel_lambda=1.5:0.5:0.1").find("is empty"), std::string::npos);
   EXPECT_NE(error_of("kernel_lambda=0.5:x:0.1").find("\"x\" is not a finite number"),
             std::string::npos);
   EXPECT_THROW(
       sweep_points({parse_sweep_axis("kernel_lambda=1"), parse_sweep_axis("kernel_lambda=2")}),
       SweepError);
+  EXPECT_THROW(sweep_points({parse_sweep_axis("kernel_lambda=1,1")}), SweepError);  // one dir
   // a value the case refuses: named with its point, nothing run
   SweepOptions o = small_sweep("sweep_bad", "local");
   o.sweeps = {"inlet_velocity=0.6,-1"};
@@ -180,11 +183,16 @@ TEST(Sweep, HereReportsTheGuardAndResumesFromCheckpoints) {
   expect_small_sweep_ran(dir, 0.03);
   const fs::path ok = fs::path(dir) / "runs" / "inlet_velocity_0.6__coupling_decoupled";
   EXPECT_NE(text_of(ok / "log.txt").find("continuing from"), std::string::npos);
-  const fs::path cfl = fs::path(dir) / "runs" / "inlet_velocity_200__coupling_decoupled";
-  EXPECT_NE(text_of(cfl / "log.txt").find("not run again"), std::string::npos);
-  EXPECT_NE(out2.str().find("inlet_velocity_200__coupling_decoupled: cfl: gas CFL"),
+  EXPECT_NE(out2.str().find("4 runs, 2 to run"), std::string::npos) << out2.str();
+  EXPECT_NE(out2.str().find("inlet_velocity_200__coupling_decoupled: cfl: gas CFL number"),
             std::string::npos)
       << out2.str();
+  EXPECT_NE(out2.str().find("(ended before: not run again)"), std::string::npos) << out2.str();
+  // the same sweep with another base case: refused naming the key, nothing run
+  c.friction = 0.5;
+  std::ostringstream out3, err3;
+  EXPECT_EQ(sweep_command(c, small_sweep(dir, "local"), out3, err3), 2);
+  EXPECT_NE(err3.str().find("friction = 0.5 now, 0.3 in it"), std::string::npos) << err3.str();
 }
 
 // `bubblebed summarize` over a sweep of the small bed, 3 s each (the steady
