@@ -17,6 +17,8 @@ add_library(bubblebed_analysis STATIC
   run_analysis.cpp
   signal_analysis.cpp
   window_statistics.cpp
+  bubble_report.cpp
+  bubble_statistics.cpp
   spectrum.cpp
   steady_analysis.cpp
 )

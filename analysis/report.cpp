@@ -3,6 +3,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "analysis/bubble_report.hpp"
 #include "analysis/text_format.hpp"
 
 namespace bubblebed {
@@ -64,8 +65,6 @@ void csv_row(std::ostream& out, const std::string& signal, const std::string& qu
       << '\n';
 }
 
-std::string number(double v) { return format_number("%.*g", v, 9); }
-
 const char* coverage_name(Coverage c) {
   return c == Coverage::complete ? "complete" : (c == Coverage::partial ? "partial" : "missing");
 }
@@ -96,13 +95,6 @@ void write_paper_csv(const SignalComparison& c, const std::string& source,
       {"min", p.min}, {"max", p.max}, {"range", p.range}, {"cycles", p.cycles}};
   for (const auto& [quantity, text] : texts)
     if (!text.empty()) csv_row(out, c.name, quantity, source, text, "text");
-}
-
-// "m +- s (lo-hi)" of a figure over the windows, with `d` decimals.
-std::string spread(const FigureStats& f, int d) {
-  if (f.n == 0) return "-";
-  return fixed(f.mean, d) + " +- " + fixed(f.std, d) + " [" + fixed(f.min, d) + ", " +
-         fixed(f.max, d) + "]";
 }
 
 void write_steady_rows(const SteadySignal& s, std::ostream& out) {
@@ -184,6 +176,7 @@ void write_markdown(const RunAnalysis& a, std::ostream& out) {
     }
   }
   write_steady(a.steady, out);
+  write_bubble_markdown(a.bubbles, out);
   if (!a.notes.empty()) {
     out << "\nNotes:\n\n";
     for (const auto& n : a.notes) out << "- " << n << "\n";
@@ -240,6 +233,7 @@ void write_steady_csv(const RunAnalysis& a, std::ostream& out) {
     if (s.welch.segments > 0)
       out << s.name << ",welch_peak,value," << number(s.welch.dominant.frequency_hz) << ",Hz\n";
   }
+  write_bubble_steady_rows(a.bubbles, row);
   const FlowStatistics& f = a.steady.flow;
   if (!f.present) return;
   row("bubble_chord", "window_mean", f.chord.mean, "-");

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/bubble_statistics.hpp"
 #include "analysis/experiment.hpp"
 #include "analysis/run_series.hpp"
 #include "analysis/signal_analysis.hpp"
@@ -50,6 +51,7 @@ struct RunAnalysis {
   std::vector<std::string> notes;          // incomplete or missing windows, ...
   std::string smoothing;                   // how the run's signals were low-passed
   SteadyAnalysis steady;                   // the windows of the steady part
+  BubbleStatistics bubbles;                // bubbles.csv (present = false: none)
 };
 
 RunAnalysis analyze_run(const RunSeries& run, const ExperimentSeries& experiment);

@@ -16,4 +16,7 @@ inline std::string format_number(const char* fmt, double v, int precision) {
 // `v` with `decimals` after the point.
 inline std::string fixed(double v, int decimals) { return format_number("%.*f", v, decimals); }
 
+// `v` to 9 significant digits (the CSV files).
+inline std::string number(double v) { return format_number("%.*g", v, 9); }
+
 }  // namespace bubblebed

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/text_format.hpp"
+
 namespace bubblebed {
 
 FigureStats figure_stats(const std::vector<double>& v) {
@@ -19,6 +21,12 @@ FigureStats figure_stats(const std::vector<double>& v) {
   f.min = *lo;
   f.max = *hi;
   return f;
+}
+
+std::string spread(const FigureStats& f, int d) {
+  if (f.n == 0) return "-";
+  return fixed(f.mean, d) + " +- " + fixed(f.std, d) + " [" + fixed(f.min, d) + ", " +
+         fixed(f.max, d) + "]";
 }
 
 WindowStatistics window_statistics(const Series& s, double start_s, double length_s,

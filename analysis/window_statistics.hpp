@@ -8,6 +8,8 @@
 // spread over windows says how far a figure can be trusted.
 #pragma once
 
+#include <string>
+
 #include "analysis/signal_analysis.hpp"
 
 namespace bubblebed {
@@ -25,6 +27,8 @@ struct WindowStatistics {
 
 // The statistics of the values.
 FigureStats figure_stats(const std::vector<double>& values);
+// "mean +- std [min, max]" with `decimals`, "-" for none.
+std::string spread(const FigureStats& f, int decimals);
 
 WindowStatistics window_statistics(const Series& s, double start_s, double length_s,
                                    double step_s, bool subtract_mean);

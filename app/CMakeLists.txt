@@ -29,6 +29,10 @@ add_library(bubblebed_cli STATIC
   sweep_command.cpp
   sweep_points.cpp
   sweep_summary.cpp
+  html_page.cpp
+  markdown_html.cpp
+  run_report.cpp
+  sweep_report.cpp
 )
 # generated headers ("app/default_case.hpp") from the build tree
 target_include_directories(bubblebed_cli PUBLIC ${PROJECT_SOURCE_DIR}

@@ -6,13 +6,16 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/bubble_report.hpp"
 #include "analysis/csv_table.hpp"
 #include "analysis/experiment.hpp"
 #include "analysis/report.hpp"
 #include "app/case_file.hpp"
+#include "app/run_report.hpp"
 #include "app/run_series_file.hpp"
 #include "render/analysis_plots.hpp"
 #include "solver/config/case_fields.hpp"
+#include "solver/laws/minimum_fluidization.hpp"
 
 namespace bubblebed {
 
@@ -56,6 +59,31 @@ void write_file(const fs::path& file, const std::string& text) {
   if (!out) throw AnalysisError("cannot write " + file.string());
 }
 
+// The statistics of RUN_DIR/bubbles.csv (present = false without one).
+BubbleStatistics analyze_bubbles(const fs::path& dir, const Case& c, const RunSeries& run) {
+  const fs::path file = dir / "bubbles.csv";
+  if (!fs::exists(file) || run.solids_fraction.t_s.empty()) return {};
+  BubbleConditions b;
+  b.inlet_velocity = c.inlet_velocity;
+  b.minimum_fluidization = wen_yu_minimum_fluidization(
+      c.particle_diameter, c.gas_density, c.particle_density, c.gas_viscosity, c.gravity);
+  b.gravity = c.gravity;
+  b.min_cells = c.bubble_min_cells;
+  b.census_interval_s = c.bubble_interval;
+  b.start_s = kSteadyStart;
+  b.end_s = run.solids_fraction.t_s.back();
+  return bubble_statistics(read_bubble_rows(file.string()), b);
+}
+
+void write_bubble_tables(const fs::path& dir, const BubbleStatistics& b) {
+  if (!b.present) return;
+  std::ostringstream sizes, rises;
+  write_bubble_sizes_csv(b, sizes);
+  write_bubble_rises_csv(b, rises);
+  write_file(dir / "analysis_bubble_sizes.csv", sizes.str());
+  write_file(dir / "analysis_bubble_rises.csv", rises.str());
+}
+
 }  // namespace
 
 int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream& err) {
@@ -66,6 +94,7 @@ int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream&
     const RunSeries run = read_run_series(dir / "diagnostics.csv", c.probe_height, notes);
     check_end_time(c, run, notes);
     RunAnalysis a = analyze_run(run, embedded_experiment());
+    a.bubbles = analyze_bubbles(dir, c, run);
     a.title = run_dir;
     a.description = describe(c, run);
     a.notes.insert(a.notes.begin(), notes.begin(), notes.end());
@@ -78,10 +107,12 @@ int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream&
     write_file(dir / "analysis.csv", csv.str());
     write_file(dir / "analysis_spectra.csv", spectra.str());
     write_file(dir / "analysis_steady.csv", steady.str());
+    write_bubble_tables(dir, a.bubbles);
     out << markdown.str();
     for (const auto& n : a.notes) err << "warning: " << n << "\n";
     for (const auto& png : render::write_analysis_plots(run_dir, run, embedded_experiment(), a))
       out << "analyze: wrote " << png << "\n";
+    out << "analyze: wrote " << write_run_report(run_dir) << "\n";
     return 0;
   } catch (const AnalysisError& e) {
     err << "error: " << e.what() << "\n";
@@ -90,6 +121,9 @@ int analyze_command(const std::string& run_dir, std::ostream& out, std::ostream&
     err << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::runtime_error& e) {  // the report could not be written
     err << "error: " << e.what() << "\n";
     return 2;
   }

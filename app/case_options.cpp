@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "app/default_case.hpp"
+#include "render/movie.hpp"
 #include "render/output_fields.hpp"
 #include "render/scenes.hpp"
 #include "solver/config/case_fields.hpp"
@@ -18,6 +19,7 @@ std::string render_names(const std::string& option) {
   if (option == "output_fields") return " " + render::output_field_names();
   if (option == "frame_scenes") return " " + names_of(render::kScenes);
   if (option == "frame_colour") return " " + names_of(render::kParticleColours);
+  if (option == "movie_formats") return " " + names_of(render::kMovieFormats);
   return "";
 }
 

@@ -18,6 +18,10 @@ int render_command(const Case& c, const std::string& run_dir, std::ostream& out,
   }
   Case framed = c;
   if (framed.frame_interval <= 0.0) framed.frame_interval = framed.output_interval;  // frames on
+  if (const std::string problem = missing_movie_tool(framed); !problem.empty()) {
+    err << "error: " << problem << "\n";
+    return 2;
+  }
   const auto t0 = std::chrono::steady_clock::now();
   const render::OutputStats s = render::render_saved_series(run_dir, output_options(framed));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/pack_command.hpp"
@@ -17,6 +18,7 @@
 #include "app/run_snapshot.hpp"
 #include "solver/config/case_fields.hpp"
 #include "solver/config/startup_report.hpp"
+#include "solver/run/bubble_recorder.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/diagnostics.hpp"
 #include "solver/run/periodic_checkpoint.hpp"
@@ -239,6 +241,10 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   const fs::path dir(c.run_dir);
   const std::string diagnostics = (dir / "diagnostics.csv").string();
   const std::string checkpoint = (dir / "checkpoint.bbck").string();
+  if (const std::string problem = missing_movie_tool(c); !problem.empty()) {
+    err << "error: " << problem << "\n";
+    return 2;
+  }
   const RunLock lock(c.run_dir);
   if (!lock.held()) {
     err << "error: run_dir = " << c.run_dir << " is " << lock.why_not()
@@ -270,7 +276,8 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
     return 2;
   }
   if (start == RunStart::Overwrite)
-    for (const char* old : {"particles", "fields", "frames"}) fs::remove_all(dir / old);
+    for (const char* old : {"particles", "fields", "frames", "bubbles.csv"})
+      fs::remove_all(dir / old);
   fs::create_directories(dir);
   write_file_durably((dir / "case.toml").string(), to_toml(c), "case");
   const ModuleParameters m = module_parameters(c);
@@ -286,6 +293,10 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   const long end = std::lround(c.end_time / c.cfd_dt);
   DiagnosticsRecorder diag(diagnostics, sim, steps_per_interval(c.diagnostics_interval, c.cfd_dt),
                            restart);
+  std::optional<BubbleRecorder> bubbles;
+  if (c.bubble_interval > 0.0)
+    bubbles.emplace((dir / "bubbles.csv").string(), sim,
+                    steps_per_interval(c.bubble_interval, c.cfd_dt), restart);
   OutputObserver output(c, sim, restart);
   if (!restart) output.after_step(sim);  // the state at t = 0
   fs::remove(dir / kStoppedFile);  // the run goes on: no longer stopped
@@ -294,7 +305,9 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   ProgressObserver progress(c, sim.steps(), end, err);
   const SignalStop stop;
   const double resident_start_mib = resident_mib();
-  const RunResult r = run_until(sim, end, {&diag, &output, &checkpoints, &progress}, &stop);
+  std::vector<RunObserver*> observers{&diag, &output, &checkpoints, &progress};
+  if (bubbles) observers.push_back(&*bubbles);
+  const RunResult r = run_until(sim, end, observers, &stop);
   const int code = report_end(c, r, sim, checkpoint, err);
   try {
     if (const auto stats = output.finish()) report_output(*stats, r.wall_s, out);

@@ -76,12 +76,14 @@ render::FieldData copy_fields(const Simulation& s, const render::OutputSelection
   f.dx = g.dx;
   f.dy = g.dy;
   if (want("porosity") || want(render::kBubbleField) || need.porosity) f.porosity = eps.data();
-  CellField solids(g), gas_u(g), gas_v(g), beta_u(g), beta_v(g), beta(g);
+  CellField solids, gas_u, gas_v, beta_u, beta_v, beta;  // made only when asked for
   if (want("solids_fraction")) {
+    solids = CellField(g);
     for (std::size_t k = 0; k < n; ++k) solids[k] = 1.0 - eps[k];
     f.solids_fraction = solids.data();
   }
   if (want("gas_velocity")) {
+    gas_u = gas_v = CellField(g);
     face_values_at_centres(s.gas().u(), s.gas().v(), gas_u, gas_v);
     f.gas_u = gas_u.data();
     f.gas_v = gas_v.data();
@@ -89,6 +91,7 @@ render::FieldData copy_fields(const Simulation& s, const render::OutputSelection
   if (want("pressure")) f.pressure = s.gas().p().data();
   if (want("beta")) {
     // the mean of the four faces of a cell
+    beta_u = beta_v = beta = CellField(g);
     face_values_at_centres(s.coupling().beta_x(), s.coupling().beta_y(), beta_u, beta_v);
     for (std::size_t k = 0; k < n; ++k) beta[k] = 0.5 * (beta_u[k] + beta_v[k]);
     f.beta = beta.data();
@@ -104,8 +107,16 @@ render::FieldData copy_fields(const Simulation& s, const render::OutputSelection
 }  // namespace
 
 OutputPlan output_plan(const Case& c) {
-  return {steps_per_interval(c.output_interval, c.cfd_dt),
-          steps_per_interval(c.frame_interval, c.cfd_dt)};
+  OutputPlan p;
+  p.series_every = steps_per_interval(c.output_interval, c.cfd_dt);
+  p.frame_every = steps_per_interval(c.frame_interval, c.cfd_dt);
+  // the steps at or after frame_start and at or before frame_end, to a
+  // millionth of a step (0.1 / 5e-5 is 1999.9999999999998)
+  constexpr double kStepTolerance = 1e-6;
+  p.frame_first = static_cast<long>(std::ceil(c.frame_start / c.cfd_dt - kStepTolerance));
+  if (c.frame_end > 0.0)
+    p.frame_last = static_cast<long>(std::floor(c.frame_end / c.cfd_dt + kStepTolerance));
+  return p;
 }
 
 render::OutputOptions output_options(const Case& c) {
@@ -123,9 +134,22 @@ render::OutputOptions output_options(const Case& c) {
   o.scene.porosity_min = 0.4;
   o.scene.bubble_threshold = c.bubble_porosity;
   o.scene.view_height = c.frame_view_height;
+  o.frame_span = {c.frame_start, c.frame_end};
   o.movie = c.movie_fps > 0;
   o.movie_fps = c.movie_fps;
+  o.movie_formats = list_from_names(render::kMovieFormats, "movie_formats", c.movie_formats);
+  for (std::size_t k = 0; k < o.movie_formats.size(); ++k)
+    if (std::count(o.movie_formats.begin(), o.movie_formats.begin() + k, o.movie_formats[k]) > 0)
+      throw CaseError("movie_formats = \"" + c.movie_formats + "\" names " +
+                      name_of(render::kMovieFormats, o.movie_formats[k]) +
+                      " twice: list each of " + names_of(render::kMovieFormats) + " once");
   return o;
+}
+
+std::string missing_movie_tool(const Case& c) {
+  const render::OutputOptions o = output_options(c);
+  if (!o.frames || !o.movie) return "";
+  return render::movie_tool_problem(o.movie_formats, render::find_ffmpeg());
 }
 
 render::Snapshot take_snapshot(const Simulation& s, const Case& c,

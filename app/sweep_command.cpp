@@ -34,8 +34,10 @@ constexpr const char* kNotPacking[] = {
     "coupling", "kernel_length", "kernel_lambda", "porosity_min", "local_porosity_interval",
     "kernel_precision", "kernel_wall_correction", "end_time", "diagnostics_interval",
     "checkpoint_interval", "probe_height", "bubble_porosity", "emulsion_porosity",
-    "output_interval", "output_fields", "frame_interval", "frame_scenes", "frame_colour",
-    "frame_width", "frame_height", "frame_view_height", "frame_speed_max", "movie_fps"};
+    "bubble_interval", "bubble_min_cells", "output_interval", "output_fields", "frame_interval",
+    "frame_start", "frame_end", "frame_scenes", "frame_colour",
+    "frame_width", "frame_height", "frame_view_height", "frame_speed_max", "movie_fps",
+    "movie_formats"};
 
 bool changes_packing(const std::string& key) {
   return std::none_of(std::begin(kNotPacking), std::end(kNotPacking),

@@ -14,6 +14,7 @@
 #include "app/case_file.hpp"
 #include "app/run_command.hpp"
 #include "app/run_outcome.hpp"
+#include "app/sweep_report.hpp"
 #include "app/study_output.hpp"
 #include "render/plots.hpp"
 #include "solver/config/derived.hpp"
@@ -48,6 +49,10 @@ constexpr Column kColumns[] = {
     {"pressure_drop_over_weight", "bed pressure drop / weight [-]"},
     {"bubble_passages_per_s", "bubble passages [1/s]"},
     {"bubble_chord_mean", "bubble chord on the probe line [-]"},
+    {"bubbles_per_census", "bubbles in the bed [-]"},
+    {"bubble_diameter_m", "bubble equivalent diameter [m]"},
+    {"bubble_eruptions_per_s", "bubble eruptions [1/s]"},
+    {"bubble_rise_coefficient", "bubble rise u_b / sqrt(g D_b) [-]"},
     {"imbalance_over_drag", "momentum imbalance / particle drag [-]"},
 };
 
@@ -139,6 +144,10 @@ void measure(const fs::path& dir, const Case& c, SweepRun& r, std::ostream& err)
   r.figure["bed_height_max_m"] = found(f, "bed_height_p99/max/max");
   r.figure["bubble_passages_per_s"] = found(f, "bubble_passages/per_second/mean");
   r.figure["bubble_chord_mean"] = found(f, "bubble_chord/window_mean/mean");
+  r.figure["bubbles_per_census"] = found(f, "bubbles/per_census/mean");
+  r.figure["bubble_diameter_m"] = found(f, "bubbles/equivalent_diameter/mean");
+  r.figure["bubble_eruptions_per_s"] = found(f, "bubbles/eruptions_per_second/mean");
+  r.figure["bubble_rise_coefficient"] = found(f, "bubbles/rise_coefficient/mean");
   std::ifstream in(diag);
   const CsvTable t = read_csv(in, diag.string());
   r.figure["pressure_drop_over_weight"] =
@@ -265,6 +274,14 @@ int summarize_command(const std::string& sweep_dir, std::ostream& out, std::ostr
   out << "summarize: " << runs.size() << " runs; wrote " << (dir / "summary.md").string()
       << " and summary.csv\n";
   if (!runs.empty()) write_plots(dir, keys, runs, out);
+  std::vector<std::string> names;
+  for (const SweepRun& r : runs) names.push_back(r.name);
+  try {
+    out << "summarize: wrote " << write_sweep_report(sweep_dir, keys, names) << "\n";
+  } catch (const std::exception& e) {
+    err << "error: " << e.what() << "\n";
+    return 2;
+  }
   return 0;
 }
 

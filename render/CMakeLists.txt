@@ -8,6 +8,7 @@
 #   set_target_properties(exe PROPERTIES ENABLE_EXPORTS ON)
 add_library(bubblebed_render STATIC
   analysis_plots.cpp
+  bubble_plots.cpp
   colour_maps.cpp
   layout.cpp
   movie.cpp

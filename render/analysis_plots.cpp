@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "analysis/spectrum.hpp"
+#include "render/bubble_plots.hpp"
 #include "render/plots.hpp"
 
 namespace bubblebed::render {
@@ -78,6 +79,7 @@ std::vector<std::string> write_analysis_plots(const std::string& dir, const RunS
                   "power [Pa^2 per bin]", spectra);
   else
     written.pop_back();
+  for (const std::string& png : write_bubble_plots(dir, analysis.bubbles)) written.push_back(png);
   return written;
 }
 

@@ -5,6 +5,7 @@
 // output, which is removed afterwards.
 #include "render/movie.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -47,37 +48,51 @@ bool write_ogv(const std::vector<std::string>& frames, const std::string& path, 
   return writer->GetError() == 0 && fs::exists(path);
 }
 
-// Runs ffmpeg on the linked frames; true when `out` was made.
-bool run_ffmpeg(const std::string& ffmpeg, const std::string& pattern, int fps,
-                const std::string& filters, const std::string& out) {
-  std::ostringstream cmd;
-  cmd << quoted(ffmpeg) << " -y -loglevel error -framerate " << fps << " -i " << quoted(pattern)
-      << " " << filters << " " << quoted(out);
-  return std::system(cmd.str().c_str()) == 0 && fs::exists(out);
+// Links frames 0, step, 2 step, ... as DIR/000000.png, 000001.png, ...;
+// returns the printf pattern ffmpeg reads them by.
+std::string link_frames(const std::vector<std::string>& frames, const fs::path& dir, int step) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  char name[32];
+  for (std::size_t i = 0, k = 0; i < frames.size(); i += step, ++k) {
+    std::snprintf(name, sizeof name, "%06zu.png", k);
+    fs::create_symlink(fs::absolute(frames[i]), dir / name);
+  }
+  return (dir / "%06d.png").string();
 }
 
-void ffmpeg_movies(const std::string& ffmpeg, const std::vector<std::string>& frames,
-                   const std::string& out_base, int fps, MovieReport& report) {
-  const fs::path links = out_base + ".frames.tmp";
+// The encoder options of each ffmpeg format, after the input.
+std::string ffmpeg_options(MovieFormat format) {
+  if (format == MovieFormat::mp4)  // H.264 needs even sizes; yuv420p plays everywhere;
+    return "-vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -pix_fmt yuv420p "
+           "-movflags +faststart";  // the index first: plays while it downloads
+  // gif: scaled down, one palette of what moves (stats_mode=diff), ordered
+  // dither and only the changed rectangle stored per frame (smaller files
+  // than error diffusion), looping for ever (-loop 0)
+  const std::string width = std::to_string(kGifMaxWidth);
+  return "-vf " +
+         quoted("scale='min(" + width + ",iw)':-1:flags=lanczos,split[a][b];[a]palettegen="
+                "stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=5:diff_mode="
+                "rectangle") +
+         " -loop 0";
+}
+
+// Runs ffmpeg on the frames (a gif on every kGifFrameStep-th, at
+// fps / kGifFrameStep); true when `out` was made.
+bool run_ffmpeg(const std::string& ffmpeg, const std::vector<std::string>& frames,
+                MovieFormat format, const std::string& out, int fps) {
+  const int step = format == MovieFormat::gif ? kGifFrameStep : 1;
+  const fs::path links = out + ".frames.tmp";
+  const std::string pattern = link_frames(frames, links, step);
+  std::ostringstream cmd;
+  // -nostdin: ffmpeg would read keys from the terminal (and stop a run in
+  // the background)
+  cmd << quoted(ffmpeg) << " -nostdin -y -loglevel error -framerate " << fps << "/" << step
+      << " -i " << quoted(pattern) << " " << ffmpeg_options(format) << " " << quoted(out);
+  fs::remove(out);
+  const bool made = std::system(cmd.str().c_str()) == 0 && fs::exists(out);
   fs::remove_all(links);
-  fs::create_directories(links);
-  char name[32];
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    std::snprintf(name, sizeof name, "%06zu.png", i);
-    fs::create_symlink(fs::absolute(frames[i]), links / name);
-  }
-  const std::string pattern = (links / "%06d.png").string();
-  // H.264 needs even sizes; yuv420p plays everywhere.
-  const std::string mp4 = "-vf 'scale=trunc(iw/2)*2:trunc(ih/2)*2' -c:v libx264 -pix_fmt yuv420p";
-  const std::string gif = "-vf 'split[a][b];[a]palettegen[p];[b][p]paletteuse'";
-  for (const auto& [ext, filters] : {std::pair{".mp4", mp4}, std::pair{".gif", gif}}) {
-    const std::string out = out_base + ext;
-    if (run_ffmpeg(ffmpeg, pattern, fps, filters, out))
-      report.written.push_back(out);
-    else
-      report.notes.push_back(std::string("ffmpeg failed: no ") + ext);
-  }
-  fs::remove_all(links);
+  return made;
 }
 
 }  // namespace
@@ -93,20 +108,41 @@ std::string find_ffmpeg() {
   return "";
 }
 
+std::string movie_tool_problem(const std::vector<MovieFormat>& formats, const std::string& ffmpeg) {
+  if (!ffmpeg.empty()) return "";
+  std::string needing;
+  for (MovieFormat f : formats)
+    if (f != MovieFormat::ogv)
+      needing += std::string(needing.empty() ? "" : " and ") + name_of(kMovieFormats, f);
+  if (needing.empty()) return "";
+  return "movie_formats asks for " + needing +
+         ", which need ffmpeg, and ffmpeg was not found on PATH: install it "
+         "(scripts/install-deps.sh, or apt-get install ffmpeg), or set movie_formats = ogv "
+         "(VTK's Ogg Theora, no ffmpeg), or movie_fps = 0 (no animation)";
+}
+
 MovieReport make_movies(const std::vector<std::string>& frames, const std::string& out_base,
-                        int frames_per_second) {
+                        const std::vector<MovieFormat>& formats, int frames_per_second) {
   if (frames.empty()) throw std::invalid_argument("make_movies: no frames");
+  if (frames_per_second <= 0)
+    throw std::invalid_argument("make_movies: frames_per_second must be > 0");
   MovieReport report;
-  const std::string ogv = out_base + ".ogv";
-  if (write_ogv(frames, ogv, frames_per_second))
-    report.written.push_back(ogv);
-  else
-    report.notes.push_back("Ogg Theora writer failed: no .ogv");
   const std::string ffmpeg = find_ffmpeg();
-  if (ffmpeg.empty())
-    report.notes.push_back("ffmpeg not found: no .mp4/.gif");
-  else
-    ffmpeg_movies(ffmpeg, frames, out_base, frames_per_second, report);
+  for (MovieFormat format : formats) {
+    const std::string ext = std::string(".") + name_of(kMovieFormats, format);
+    const std::string out = out_base + ext;
+    bool made = false;
+    if (format == MovieFormat::ogv) {
+      made = write_ogv(frames, out, frames_per_second);
+      if (!made) report.notes.push_back("Ogg Theora writer failed: no " + ext);
+    } else if (ffmpeg.empty()) {
+      report.notes.push_back("ffmpeg not found on PATH: no " + ext);
+    } else {
+      made = run_ffmpeg(ffmpeg, frames, format, out, frames_per_second);
+      if (!made) report.notes.push_back("ffmpeg failed: no " + ext);
+    }
+    if (made) report.written.push_back(out);
+  }
   return report;
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 #include "render/movie.hpp"
@@ -40,6 +41,7 @@ RunOutput::RunOutput(const std::string& run_dir, const OutputOptions& options, d
       restart_(restart),
       restart_time_(restart_time) {
   if (options_.frames) fs::create_directories(fs::path(dir_) / "frames");
+  drawn_.resize(options_.scenes.size());
   worker_ = std::thread([this] { work(); });
 }
 
@@ -105,6 +107,7 @@ void RunOutput::work() {
           std::lock_guard<std::mutex> lock(mutex_);
           add(stats_.frame_ms, t);
           ++stats_.frames_written;
+          drawn_[k].push_back(path);
         }
       }
       std::lock_guard<std::mutex> lock(mutex_);
@@ -129,23 +132,38 @@ OutputStats RunOutput::finish() {
   finished_ = true;
   if (!error_.empty()) throw FileWriteError("output: " + error_);
   if (options_.frames && options_.movie) {
-    for (Scene sc : options_.scenes) {
-      // every frame of the scene in the run directory (a restarted run's too)
-      const std::string prefix = std::string(name_of(kScenes, sc)) + "_";
-      std::vector<std::string> files;
-      for (const auto& e : fs::directory_iterator(fs::path(dir_) / "frames")) {
-        const std::string f = e.path().filename().string();
-        if (f.rfind(prefix, 0) == 0 && e.path().extension() == ".png") files.push_back(e.path().string());
-      }
-      std::sort(files.begin(), files.end());
+    for (std::size_t k = 0; k < options_.scenes.size(); ++k) {
+      const std::vector<std::string> files = movie_frames(k);
       if (files.size() < 2) continue;
-      const MovieReport r =
-          make_movies(files, (fs::path(dir_) / name_of(kScenes, sc)).string(), options_.movie_fps);
+      const MovieReport r = make_movies(
+          files, (fs::path(dir_) / name_of(kScenes, options_.scenes[k])).string(),
+          options_.movie_formats, options_.movie_fps);
       for (const auto& f : r.written) stats_.movies.push_back(f);
       for (const auto& n : r.notes) stats_.notes.push_back(n);
     }
   }
   return stats_;
+}
+
+std::vector<std::string> RunOutput::movie_frames(std::size_t k) const {
+  std::vector<std::string> files;
+  if (restart_) {
+    const std::string prefix = std::string(name_of(kScenes, options_.scenes[k])) + "_";
+    for (const auto& e : fs::directory_iterator(fs::path(dir_) / "frames")) {
+      const std::string f = e.path().filename().string();
+      if (f.rfind(prefix, 0) == 0 && e.path().extension() == ".png")
+        files.push_back(e.path().string());
+    }
+  } else {
+    files = drawn_[k];
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool FrameSpan::holds(double t) const {
+  constexpr double kTimeTolerance = 1e-9;  // s
+  return t >= start - kTimeTolerance && (end <= 0.0 || t <= end + kTimeTolerance);
 }
 
 }  // namespace bubblebed::render
@@ -176,24 +194,50 @@ OutputStats render_saved_series(const std::string& run_dir, const OutputOptions&
     width = f.nx * f.dx;
     height = f.ny * f.dy;
   }
-  RunOutput out(run_dir, o, width, height, false, 0.0);
+  // The instants in the span: their index in the series and their files
+  // (the fields file of the same time as the particles file, if any).
+  struct Instant {
+    long index;
+    double time;  // s
+    const SeriesEntry *particles, *fields;
+  };
+  std::vector<Instant> instants;
   const std::size_t n = std::max(particles.size(), fields.size());
   std::size_t k_field = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    Snapshot s;
-    s.frame = true;
-    s.frame_index = static_cast<long>(k);
-    double t = 0.0;
+    Instant i{static_cast<long>(k), 0.0, nullptr, nullptr};
     if (k < particles.size()) {
-      s.particles = load_particles((dir / particles[k].file).string());
-      t = particles[k].time;
+      i.particles = &particles[k];
+      i.time = particles[k].time;
     }
-    // the fields file of the same instant, if any
-    while (k_field < fields.size() && fields[k_field].time < t - 1e-9 && k < particles.size())
+    while (k_field < fields.size() && fields[k_field].time < i.time - 1e-9 && k < particles.size())
       ++k_field;
     if (k_field < fields.size() &&
-        (k >= particles.size() || std::abs(fields[k_field].time - t) < 1e-9))
-      s.fields = load_fields((dir / fields[k_field++].file).string());
+        (k >= particles.size() || std::abs(fields[k_field].time - i.time) < 1e-9)) {
+      i.fields = &fields[k_field++];
+      if (!i.particles) i.time = i.fields->time;
+    }
+    if (o.frame_span.holds(i.time)) instants.push_back(i);
+  }
+  if (instants.empty()) {
+    const std::vector<SeriesEntry>& any = particles.empty() ? fields : particles;
+    std::ostringstream m;
+    m << "no saved instant to draw in " << run_dir << ": ";
+    if (any.empty())
+      m << "its series are empty";
+    else
+      m << "frame_start = " << o.frame_span.start << " s, frame_end = " << o.frame_span.end
+        << (o.frame_span.end > 0.0 ? " s" : " s (to the end)") << ", and the series holds t = "
+        << any.front().time << " to " << any.back().time << " s";
+    throw std::runtime_error(m.str());
+  }
+  RunOutput out(run_dir, o, width, height, false, 0.0);
+  for (const Instant& i : instants) {
+    Snapshot s;
+    s.frame = true;
+    s.frame_index = i.index;
+    if (i.particles) s.particles = load_particles((dir / i.particles->file).string());
+    if (i.fields) s.fields = load_fields((dir / i.fields->file).string());
     out.submit(std::move(s));
   }
   return out.finish();

@@ -16,11 +16,21 @@
 #include <thread>
 #include <vector>
 
+#include "render/movie.hpp"
 #include "render/output_fields.hpp"
 #include "render/scenes.hpp"
 #include "render/series_reader.hpp"
 
 namespace bubblebed::render {
+
+// The time span frames are drawn in (frame_start, frame_end).
+struct FrameSpan {
+  double start = 0.0;  // s, the first frame instant at or after it
+  double end = 0.0;    // s, the last at or before it; 0 = to the end of the run
+  // start <= t <= end, to 1e-9 s (the times of a series are step counts
+  // times cfd_dt, rounded).
+  bool holds(double t) const;
+};
 
 struct OutputOptions {
   bool series = false;                 // write particles.pvd and fields.pvd
@@ -28,7 +38,10 @@ struct OutputOptions {
   bool frames = false;                 // render PNG frames
   std::vector<Scene> scenes;           // which frames
   SceneOptions scene;                  // size, colours, ranges
-  bool movie = true;                   // .ogv (and .mp4/.gif with ffmpeg) at finish()
+  FrameSpan frame_span;                // render_saved_series draws only these instants (a
+                                       // run submits only these: app's OutputPlan)
+  bool movie = true;                   // the animations at finish()
+  std::vector<MovieFormat> movie_formats = {MovieFormat::mp4, MovieFormat::gif};
   int movie_fps = 25;
 };
 
@@ -66,6 +79,10 @@ class RunOutput {
  private:
   void work();
   void write(const Snapshot& s);
+  // The frames of scene k the animation is made of: a restarted run's are
+  // all in frames/ (the part before the restart too), else the ones drawn
+  // here (bubblebed render: the span's, not the run's frames beside them).
+  std::vector<std::string> movie_frames(std::size_t k) const;
 
   std::string dir_;
   OutputOptions options_;
@@ -78,6 +95,7 @@ class RunOutput {
   bool done_ = false, finished_ = false;
   std::string error_;
   OutputStats stats_;
+  std::vector<std::vector<std::string>> drawn_;  // per scene, the frames drawn here
   std::thread worker_;
 };
 
@@ -87,9 +105,10 @@ namespace bubblebed::render {
 
 // `bubblebed render RUN_DIR`: frames (and the animations) from the saved
 // series of a run, no re-simulation: for every instant of particles.pvd
-// (and fields.pvd at the same time), each scene of `options` into
-// RUN_DIR/frames/<scene>_<index>.png, index = the instant's position.
-// Throws std::runtime_error when the series are missing or unreadable.
+// (and fields.pvd at the same time) in options.frame_span, each scene of
+// `options` into RUN_DIR/frames/<scene>_<index>.png, index = the instant's
+// position in the series. Throws std::runtime_error when the series are
+// missing or unreadable, or hold no instant in the span.
 OutputStats render_saved_series(const std::string& run_dir, const OutputOptions& options);
 
 }  // namespace bubblebed::render

@@ -22,6 +22,8 @@ add_library(bubblebed_solver STATIC
   coupling/local_porosity.cpp
   measures/bed_height.cpp
   measures/bubbles.cpp
+  measures/bubble_regions.cpp
+  measures/bubble_tracker.cpp
   measures/circulation.cpp
   measures/gas_flux.cpp
   measures/probes.cpp
@@ -29,6 +31,7 @@ add_library(bubblebed_solver STATIC
   config/case_fields.cpp
   config/derived.cpp
   config/startup_report.cpp
+  run/bubble_recorder.cpp
   run/checkpoint.cpp
   run/diagnostics.cpp
   run/fluidization_curve.cpp

@@ -77,11 +77,15 @@ struct Case {
   double probe_height = 0.045;         // m, the measuring line above the distributor
   double bubble_porosity = 0.8;        // -, eps_g above which a cell is bubble
   double emulsion_porosity = 0.6;      // -, eps_g below which a cell is emulsion [choice]
+  double bubble_interval = 0.01;       // s between bubble censuses (bubbles.csv), 0 = none
+  int bubble_min_cells = 4;            // -, smallest bubble counted in the statistics [choice: 2 x 2 cells]
 
   // Output (render/): ParaView series, frames, animations.
   double output_interval = 0.02;       // s between .vtu/.vti files, 0 = none
   std::string output_fields = "all";   // comma-separated names (case_fields.hpp), or "all"
   double frame_interval = 0.02;        // s between PNG frames, 0 = none
+  double frame_start = 0.0;            // s, first frame time
+  double frame_end = 0.0;              // s, last frame time, 0 = end_time
   std::string frame_scenes = "combined";  // comma-separated: particles, porosity, combined
   std::string frame_colour = "speed";  // particles coloured by "speed" or "local_porosity"
   int frame_width = 1280;              // px
@@ -89,6 +93,7 @@ struct Case {
   double frame_view_height = 0.25;     // m of bed shown from the distributor up, 0 = all
   double frame_speed_max = 1.0;        // m/s, top of the speed colour bar
   int movie_fps = 25;                  // frames per second of the animation, 0 = none
+  std::string movie_formats = "mp4,gif";  // comma-separated: mp4, gif, ogv (render/movie.hpp)
 
   // Packing stage.
   std::uint64_t pack_seed = 1;          // -, random insertion seed

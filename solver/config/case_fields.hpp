@@ -3,7 +3,7 @@
 // literal). The CLI binds options from it and to_toml() writes a resolved
 // case file from it, so the two cannot drift. Names chosen from a table
 // list the table's names; render's (output_fields, frame_scenes,
-// frame_colour) are added by the CLI from render's tables.
+// frame_colour, movie_formats) are added by the CLI from render's tables.
 #pragma once
 
 #include <string>
@@ -94,11 +94,20 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("emulsion_porosity", c.emulsion_porosity,
     "eps_g below which a cell counts as emulsion in the gas-flux diagnostics [-], in (0, "
     "bubble_porosity)");
+  f("bubble_interval", c.bubble_interval,
+    "simulated time between bubble censuses (RUN_DIR/bubbles.csv: the connected regions of grid "
+    "porosity above bubble_porosity, tracked) [s], 0 = none, else >= cfd_dt");
+  f("bubble_min_cells", c.bubble_min_cells,
+    "smallest bubble of the statistics, in grid cells [-], >= 1 (4: a 2 x 2 block, the "
+    "smallest region whose size the grid resolves)");
   f("output_interval", c.output_interval,
     "simulated time between ParaView files (particles.pvd, fields.pvd) [s], 0 = none");
   f("output_fields", c.output_fields,
     "fields written to the series: all, or a comma-separated list of");
   f("frame_interval", c.frame_interval, "simulated time between PNG frames [s], 0 = none");
+  f("frame_start", c.frame_start, "time of the first PNG frame [s], >= 0");
+  f("frame_end", c.frame_end,
+    "time of the last PNG frame [s], > frame_start, 0 = to the end of the run");
   f("frame_scenes", c.frame_scenes, "frames drawn: a comma-separated list of");
   f("frame_colour", c.frame_colour, "particle colour:");
   f("frame_width", c.frame_width, "frame width [px], 64-4096");
@@ -107,6 +116,9 @@ void for_each_case_field(CaseT& c, Visit&& f) {
     "height of bed shown from the distributor up [m], 0 = the whole bed");
   f("frame_speed_max", c.frame_speed_max, "top of the speed colour scale [m/s], > 0");
   f("movie_fps", c.movie_fps, "frames per second of the animation [-], 0 = none");
+  f("movie_formats", c.movie_formats,
+    "animations of each scene (RUN_DIR/<scene>.<format>; mp4 and gif need ffmpeg on PATH): a "
+    "comma-separated list of");
   f("pack_seed", c.pack_seed, "random seed of the particle insertion [-]");
   f("pack_fill_fraction", c.pack_fill_fraction,
     "area fraction of the insertion region [-], in (0, 0.5)");

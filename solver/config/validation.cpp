@@ -125,6 +125,10 @@ void check_output(const Case& c) {
     out_of_range("output_interval", c.output_interval, "0 or >= cfd_dt", "s");
   if (c.frame_interval > 0.0 && c.frame_interval < c.cfd_dt)
     out_of_range("frame_interval", c.frame_interval, "0 or >= cfd_dt", "s");
+  require_non_negative("frame_start", c.frame_start, "s");
+  require_non_negative("frame_end", c.frame_end, "s");
+  if (c.frame_end > 0.0 && !(c.frame_end > c.frame_start))
+    out_of_range("frame_end", c.frame_end, "0 (to the end) or > frame_start", "s");
   if (c.frame_width < 64 || c.frame_width > 4096)
     out_of_range("frame_width", c.frame_width, "in [64, 4096]", "px");
   if (c.frame_height < 64 || c.frame_height > 4096)
@@ -199,6 +203,10 @@ void Case::validate() const {
   require_in_open("probe_height", probe_height, 0.0, domain_height, "m");
   require_in_open("bubble_porosity", bubble_porosity, 0.0, 1.0, "-");
   require_in_open("emulsion_porosity", emulsion_porosity, 0.0, bubble_porosity, "-");
+  require_non_negative("bubble_interval", bubble_interval, "s");
+  if (bubble_interval > 0.0 && bubble_interval < cfd_dt)
+    out_of_range("bubble_interval", bubble_interval, "0 or >= cfd_dt", "s");
+  if (bubble_min_cells < 1) out_of_range("bubble_min_cells", bubble_min_cells, ">= 1", "-");
   check_output(*this);
   require_in_open("pack_fill_fraction", pack_fill_fraction, 0.0, kMaxInsertionAreaFraction, "-");
   require_positive("pack_ke_threshold", pack_ke_threshold, "J");

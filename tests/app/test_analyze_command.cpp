@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -238,4 +239,38 @@ TEST(AnalyzeCommand, MissingOrMalformedFilesAreErrorsNamingTheFile) {
   EXPECT_NE(o.err.find("case.toml"), std::string::npos) << o.err;
   EXPECT_NE(o.err.find("inlet_velocity"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir.path / "analysis.md"));
+}
+
+// bubbles.csv of a known train: a bubble of 10 cells (0.2 cm^2) every
+// 0.5 s, rising at 0.3 m/s for 0.2 s (20 censuses), then erupting: 0.4
+// bubbles per census, 2 eruptions per second, u_b = 0.3 m/s.
+TEST(AnalyzeCommand, BubbleStatisticsOfAKnownTrain) {
+  const RunDir dir("bubbles");
+  dir.write("case.toml", kCaseToml);
+  dir.write("diagnostics.csv", diagnostics(6.0));
+  std::ostringstream b;
+  b << std::setprecision(10) << "t_s,id,event,cells,x_m,y_m,area_m2,diameter_m,bottom_m,top_m\n";
+  const double area = 2e-5, d = std::sqrt(4.0 * area / M_PI);
+  for (int k = 0; k < 12; ++k)
+    for (int c = 0; c <= 20; ++c) {
+      const double t = 0.5 * k + 0.01 * c, y = 0.02 + 0.3 * 0.01 * std::min(c, 19);
+      b << t << "," << k + 1 << "," << (c < 20 ? "present" : "erupted") << ",10,0.045," << y
+        << "," << area << "," << d << "," << y - 0.005 << "," << y + 0.005 << "\n";
+    }
+  dir.write("bubbles.csv", b.str());
+  const Outcome o = analyze(dir);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("## Bubbles (bubbles.csv), t = 2-6.0 s"), std::string::npos) << o.out;
+  const std::string csv = read_text(dir.path / "analysis_steady.csv");
+  EXPECT_EQ(steady_value(csv, "bubbles", "per_census", "n"), 4);
+  EXPECT_NEAR(steady_value(csv, "bubbles", "per_census", "mean"), 0.4, 1e-12);
+  EXPECT_NEAR(steady_value(csv, "bubbles", "eruptions_per_second", "mean"), 2.0, 1e-12);
+  EXPECT_NEAR(steady_value(csv, "bubbles", "equivalent_diameter", "mean"), d, 1e-9);
+  EXPECT_NEAR(steady_value(csv, "bubbles", "rise_coefficient", "mean"),
+              0.3 / std::sqrt(9.81 * d), 1e-6);
+  const std::string rises = read_text(dir.path / "analysis_bubble_rises.csv");
+  EXPECT_NE(rises.find("id,censuses,diameter_m"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir.path / "analysis_bubble_sizes.csv"));
+  EXPECT_TRUE(fs::exists(dir.path / "bubble_rise.png"));
+  EXPECT_TRUE(fs::exists(dir.path / "bubble_sizes.png"));
 }

@@ -12,6 +12,7 @@
 #include <cstdio>
 
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -263,4 +264,36 @@ TEST(RunCommand, AFullDiskStopsTheRunAndKeepsTheCheckpointAndSeries) {
       {"run", "--restart", "--end_time", std::to_string(kept.header.time + 0.01), "--checkpoint_interval", "0.02",
        "--output_interval", "0.01", "--frame_interval", "0"});
   EXPECT_EQ(more.code, 0) << more.err;
+}
+
+// bubbles.csv: the censuses continue across a restart as if the run had not
+// stopped (the bubbles of the restart's census keep their ids).
+TEST(RunCommand, BubbleCensusesContinueAcrossARestart) {
+  fs::remove_all("small_run");
+  const std::vector<std::string> base = {"run", "--inlet_velocity", "1.2", "--checkpoint_interval",
+                                         "0.1"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return bubblebed_cli(a);
+  };
+  ASSERT_EQ(with({"--end_time", "0.3"}).code, 0);
+  const std::string whole = file_bytes("small_run/run/bubbles.csv");
+  fs::remove_all("small_run/run");
+  ASSERT_EQ(with({"--end_time", "0.15"}).code, 0);
+  const Outcome rest = with({"--restart", "--end_time", "0.3"});
+  ASSERT_EQ(rest.code, 0) << rest.err;
+  EXPECT_EQ(file_bytes("small_run/run/bubbles.csv"), whole);
+  // the bed bubbles: some bubble is seen on both sides of t = 0.15 s
+  std::istringstream rows(whole);
+  std::string line;
+  std::getline(rows, line);
+  std::set<long> before, across;
+  while (std::getline(rows, line)) {
+    const double t = std::stod(line);
+    const long id = std::stol(line.substr(line.find(',') + 1));
+    if (t <= 0.15) before.insert(id);
+    else if (before.count(id)) across.insert(id);
+  }
+  EXPECT_FALSE(across.empty()) << whole.substr(0, 2000);
 }

@@ -248,4 +248,12 @@ TEST(Sweep, SummarizeTablesEveryRunAndPlotsAgainstTheSweptKey) {
   EXPECT_TRUE(fs::exists(fs::path(dir) / "summary.md"));
   EXPECT_TRUE(fs::exists(fs::path(dir) / "summary_pressure_drop_over_weight.png"));
   EXPECT_NE(sout.str().find("6 runs"), std::string::npos) << sout.str();
+  // the sweep's report links each analysed run's own report, relatively
+  std::ifstream page(fs::path(dir) / "report.html");
+  const std::string html{std::istreambuf_iterator<char>(page), std::istreambuf_iterator<char>()};
+  EXPECT_NE(html.find("<a href=\"runs/coupling_coupled__inlet_velocity_0.9/report.html\">"),
+            std::string::npos);
+  EXPECT_NE(html.find("coupling_decoupled__inlet_velocity_200 (no report: not analysed)"),
+            std::string::npos);
+  EXPECT_NE(html.find("<img src=\"summary_pressure_drop_over_weight.png\""), std::string::npos);
 }

@@ -1,0 +1,29 @@
+// The minimum fluidization velocity of Wen & Yu, Chem. Eng. Prog. Symp.
+// Ser. 62 (1966) 100, for a 3D bed of spheres:
+//   Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7,
+//   Ar = d^3 rho_g (rho_p - rho_g) g / mu^2,   U_mf = Re_mf mu / (rho_g d).
+// For small Ar it tends to U_mf = d^2 (rho_p - rho_g) g / (1650 mu), the
+// Carman-Kozeny limit (Kunii & Levenspiel, Fluidization Engineering, 1991,
+// eq. 3.25). Used by the bubble statistics' correlations (Darton's excess
+// gas U - U_mf): the 2D monolayer's own U_mf differs (the README's
+// fluidization curves).
+#pragma once
+
+#include <cmath>
+
+namespace bubblebed {
+
+inline double archimedes_number(double d_m, double rho_g, double rho_p, double mu_pa_s,
+                                double g) {
+  return d_m * d_m * d_m * rho_g * (rho_p - rho_g) * g / (mu_pa_s * mu_pa_s);
+}
+
+// U_mf [m/s].
+inline double wen_yu_minimum_fluidization(double d_m, double rho_g, double rho_p,
+                                          double mu_pa_s, double g) {
+  const double ar = archimedes_number(d_m, rho_g, rho_p, mu_pa_s, g);
+  const double re = std::sqrt(33.7 * 33.7 + 0.0408 * ar) - 33.7;
+  return re * mu_pa_s / (rho_g * d_m);
+}
+
+}  // namespace bubblebed
