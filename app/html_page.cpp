@@ -18,7 +18,7 @@ code { background: #f3f3f3; padding: 0 0.2em; }
 figure { margin: 0; max-width: 580px; } figure img { width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.85em; color: #555; }
 .strip { display: flex; gap: 0.3em; overflow-x: auto; } .strip figure { max-width: 200px; }
-video, img.animation { max-width: 100%; border: 1px solid #ddd; }
+video, img.animation { max-width: 100%; border: 1px solid #ddd; } video { width: 800px; }
 #media-status { font-size: 0.85em; padding: 0.3em 0.6em; background: #eee; }
 body[data-media="missing"] #media-status { background: #fdd; }
 )";

@@ -1,5 +1,6 @@
 #include "app/render_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -7,6 +8,17 @@
 #include "app/run_snapshot.hpp"
 
 namespace bubblebed {
+
+render::ParaViewScene paraview_scene(const Case& c) {
+  render::ParaViewScene s;
+  s.particle_diameter = c.particle_diameter;
+  s.bubble_porosity = c.bubble_porosity;
+  s.speed_max = c.frame_speed_max;
+  s.bed_width = c.domain_width;
+  s.view_height = c.frame_view_height > 0.0 ? std::min(c.frame_view_height, c.domain_height)
+                                            : c.domain_height;
+  return s;
+}
 
 int render_command(const Case& c, const std::string& run_dir, std::ostream& out,
                    std::ostream& err) {
@@ -22,6 +34,8 @@ int render_command(const Case& c, const std::string& run_dir, std::ostream& out,
     err << "error: " << problem << "\n";
     return 2;
   }
+  out << "render: wrote " << render::write_paraview_script(run_dir, paraview_scene(c))
+      << " (paraview --script=" << render::kParaViewScriptFile << ")\n";
   const auto t0 = std::chrono::steady_clock::now();
   const render::OutputStats s = render::render_saved_series(run_dir, output_options(framed));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

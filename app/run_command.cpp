@@ -12,6 +12,7 @@
 
 #include "app/pack_command.hpp"
 #include "app/progress.hpp"
+#include "app/render_command.hpp"
 #include "app/resident_memory.hpp"
 #include "app/restart_case.hpp"
 #include "app/run_lock.hpp"
@@ -280,6 +281,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
       fs::remove_all(dir / old);
   fs::create_directories(dir);
   write_file_durably((dir / "case.toml").string(), to_toml(c), "case");
+  if (c.output_interval > 0.0) render::write_paraview_script(c.run_dir, paraview_scene(c));
   const ModuleParameters m = module_parameters(c);
   report_derived(c, m.derived, out);
   report_grid(c, out);

@@ -93,6 +93,13 @@ std::vector<std::string> frame_files(const fs::path& dir, std::string& scene) {
   return pick->second;
 }
 
+// The middle frame, as frames/NAME ("" without frames).
+std::string poster_frame(const fs::path& dir) {
+  std::string scene;
+  const auto frames = frame_files(dir, scene);
+  return frames.empty() ? "" : "frames/" + frames[frames.size() / 2];
+}
+
 std::string frames_section(const fs::path& dir) {
   std::string scene;
   const auto frames = frame_files(dir, scene);
@@ -109,7 +116,8 @@ std::string frames_section(const fs::path& dir) {
   return html + "</div>\n";
 }
 
-std::string animation_section(const fs::path& dir) {
+// poster: a frame shown on the video before it plays ("" = none).
+std::string animation_section(const fs::path& dir, const std::string& poster) {
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(dir)) files.push_back(e.path());
   std::sort(files.begin(), files.end());
@@ -118,7 +126,9 @@ std::string animation_section(const fs::path& dir) {
     const std::string name = f.filename().string(), ext = f.extension().string();
     if (ext == ".mp4")
       html += "<p>" + link(name, name) + " (H.264: slides and browsers)</p>\n<video src=\"" +
-              html_escape(name) + "\" controls loop muted preload=\"metadata\"></video>\n";
+              html_escape(name) + "\"" +
+              (poster.empty() ? "" : " poster=\"" + html_escape(poster) + "\"") +
+              " controls loop muted preload=\"metadata\"></video>\n";
     else if (ext == ".ogv")  // Chromium and Firefox no longer play Theora: a link
       html += "<p>" + link(name, name) + " (Ogg Theora: VLC, mpv)</p>\n";
     else if (ext == ".gif")
@@ -204,7 +214,7 @@ std::string write_run_report(const std::string& run_dir) {
       case_section(c) + "<h2>The analysis</h2>\n" +
       (analysis.empty() ? "<p>None: run <code>bubblebed analyze</code>.</p>\n"
                         : markdown_to_html(analysis)) +
-      plots_section(dir) + frames_section(dir) + animation_section(dir) +
+      plots_section(dir) + frames_section(dir) + animation_section(dir, poster_frame(dir)) +
       time_split_section(dir) + files_section(dir);
   const fs::path file = dir / "report.html";
   std::ofstream out(file);

@@ -15,6 +15,7 @@ add_library(bubblebed_render STATIC
   offscreen_window.cpp
   output_fields.cpp
   panel_parts.cpp
+  paraview_script.cpp
   particle_panel.cpp
   plots.cpp
   png_file.cpp
