@@ -62,7 +62,9 @@ void write_file(const fs::path& file, const std::string& text) {
 // The statistics of RUN_DIR/bubbles.csv (present = false without one).
 BubbleStatistics analyze_bubbles(const fs::path& dir, const Case& c, const RunSeries& run) {
   const fs::path file = dir / "bubbles.csv";
-  if (!fs::exists(file) || run.solids_fraction.t_s.empty()) return {};
+  // the censuses per window are bubble_interval's (an empty census has no row)
+  if (!fs::exists(file) || run.solids_fraction.t_s.empty() || !(c.bubble_interval > 0.0))
+    return {};
   BubbleConditions b;
   b.inlet_velocity = c.inlet_velocity;
   b.minimum_fluidization = wen_yu_minimum_fluidization(
@@ -76,6 +78,10 @@ BubbleStatistics analyze_bubbles(const fs::path& dir, const Case& c, const RunSe
 }
 
 void write_bubble_tables(const fs::path& dir, const BubbleStatistics& b) {
+  // an older analysis's bubble files go: the report shows what this one made
+  for (const char* old : {"analysis_bubble_sizes.csv", "analysis_bubble_rises.csv",
+                          "bubble_sizes.png", "bubble_rise.png"})
+    fs::remove(dir / old);
   if (!b.present) return;
   std::ostringstream sizes, rises;
   write_bubble_sizes_csv(b, sizes);

@@ -1,5 +1,6 @@
 #include "app/markdown_html.hpp"
 
+#include <algorithm>
 #include <sstream>
 #include <vector>
 
@@ -105,9 +106,11 @@ std::string markdown_to_html(const std::string& markdown) {
       out << "\n";
     }
     if (b == Block::none && starts_with(line, "#")) {
-      const auto level = std::min<std::size_t>(line.find_first_not_of('#'), 6);
-      out << "<h" << level + 1 << '>' << inline_html(line.substr(level + 1)) << "</h" << level + 1
-          << ">\n";
+      const std::size_t hashes = std::min(line.find_first_not_of('#'), line.size());
+      const std::size_t level = std::min<std::size_t>(hashes, 5);
+      const auto text = line.find_first_not_of(' ', hashes);
+      out << "<h" << level + 1 << '>' << inline_html(text == std::string::npos ? "" : line.substr(text))
+          << "</h" << level + 1 << ">\n";
     } else if (b == Block::table && is_rule(line)) {
       out << "</thead><tbody>\n";
       header_row = false;

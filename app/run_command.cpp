@@ -236,6 +236,21 @@ bool restart_case_agrees(const Case& c, const std::string& checkpoint, bool acce
   return true;
 }
 
+// What a run and its analysis made, removed before a run replaces it
+// (--overwrite): a report must not show the movies or plots of the old run.
+void remove_old_outputs(const fs::path& dir) {
+  if (!fs::is_directory(dir)) return;
+  for (const char* old : {"particles", "fields", "frames", "bubbles.csv", "report.html",
+                          "summary.txt", kStoppedFile})
+    fs::remove_all(dir / old);
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string(), ext = e.path().extension().string();
+    if (ext == ".png" || ext == ".mp4" || ext == ".gif" || ext == ".ogv" ||
+        name.rfind("analysis", 0) == 0)
+      fs::remove(e.path());
+  }
+}
+
 }  // namespace
 
 int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& err) {
@@ -277,8 +292,7 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
     return 2;
   }
   if (start == RunStart::Overwrite)
-    for (const char* old : {"particles", "fields", "frames", "bubbles.csv"})
-      fs::remove_all(dir / old);
+    remove_old_outputs(dir);
   fs::create_directories(dir);
   write_file_durably((dir / "case.toml").string(), to_toml(c), "case");
   if (c.output_interval > 0.0) render::write_paraview_script(c.run_dir, paraview_scene(c));
@@ -307,8 +321,11 @@ int run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& 
   ProgressObserver progress(c, sim.steps(), end, err);
   const SignalStop stop;
   const double resident_start_mib = resident_mib();
-  std::vector<RunObserver*> observers{&diag, &output, &checkpoints, &progress};
+  // the census before the checkpoint of the same step: a checkpoint never
+  // precedes rows of its own time
+  std::vector<RunObserver*> observers{&diag, &output};
   if (bubbles) observers.push_back(&*bubbles);
+  observers.insert(observers.end(), {&checkpoints, &progress});
   const RunResult r = run_until(sim, end, observers, &stop);
   const int code = report_end(c, r, sim, checkpoint, err);
   try {

@@ -144,7 +144,10 @@ std::string time_split_section(const fs::path& dir) {
   const std::string text = read_text(dir / "summary.txt");
   if (text.empty()) return "<h2>Time split</h2>\n<p>None: the run has no summary.txt.</p>\n";
   std::string html = "<h2>Time split</h2>\n<pre>" + html_escape(text) + "</pre>\n";
-  const auto open = text.find('('), close = text.find(')', open);
+  // the last segment's line (a restarted run appends one per segment)
+  const auto line = text.rfind("wall per simulated second (");
+  const auto open = line == std::string::npos ? line : text.find('(', line),
+             close = open == std::string::npos ? open : text.find(')', open);
   if (open == std::string::npos || close == std::string::npos) return html;
   std::vector<std::pair<std::string, double>> parts;
   double total = 0.0;
@@ -157,7 +160,8 @@ std::string time_split_section(const fs::path& dir) {
     total += s;
   }
   if (!(total > 0.0)) return html;
-  html += "<table><thead><tr><th>part</th><th>s wall per simulated s</th><th>share</th></tr></thead><tbody>\n";
+  html += "<p>The last segment of the run, by part:</p>\n<table><thead><tr><th>part</th>"
+          "<th>s wall per simulated s</th><th>share</th></tr></thead><tbody>\n";
   char cells[64];
   for (const auto& [name, s] : parts) {
     std::snprintf(cells, sizeof cells, "</td><td>%.1f</td><td>%.0f%%", s, 100.0 * s / total);

@@ -138,8 +138,13 @@ MovieReport make_movies(const std::vector<std::string>& frames, const std::strin
     } else if (ffmpeg.empty()) {
       report.notes.push_back("ffmpeg not found on PATH: no " + ext);
     } else {
-      made = run_ffmpeg(ffmpeg, frames, format, out, frames_per_second);
-      if (!made) report.notes.push_back("ffmpeg failed: no " + ext);
+      try {  // the links to the frames in a directory beside the output
+        made = run_ffmpeg(ffmpeg, frames, format, out, frames_per_second);
+        if (!made) report.notes.push_back("ffmpeg failed: no " + ext);
+      } catch (const fs::filesystem_error& e) {
+        report.notes.push_back(std::string("cannot link the frames for ffmpeg (") + e.what() +
+                               "): no " + ext);
+      }
     }
     if (made) report.written.push_back(out);
   }

@@ -2,8 +2,9 @@
 # The main job: set up, build (Release) and run the default case (the
 # paper's bed, 6 s; packing first if out/packed.bbck is absent), then
 # analyze it. Writes out/run/: case.toml, diagnostics.csv, checkpoint.bbck,
-# particles.pvd + fields.pvd (ParaView series), frames/*.png,
-# combined.ogv, analysis.md/.csv and the plots (*.png).
+# particles.pvd + fields.pvd (ParaView series), open_in_paraview.py,
+# frames/*.png, combined.mp4 and combined.gif, bubbles.csv, analysis.md/.csv,
+# the plots (*.png) and report.html.
 # Extra arguments go to `bubblebed run` (e.g. --end_time 1).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

@@ -203,6 +203,8 @@ void Case::validate() const {
   require_in_open("probe_height", probe_height, 0.0, domain_height, "m");
   require_in_open("bubble_porosity", bubble_porosity, 0.0, 1.0, "-");
   require_in_open("emulsion_porosity", emulsion_porosity, 0.0, bubble_porosity, "-");
+  if (frame_interval > 0.0 && !(frame_start < end_time))
+    out_of_range("frame_start", frame_start, "< end_time (frames from frame_start on)", "s");
   require_non_negative("bubble_interval", bubble_interval, "s");
   if (bubble_interval > 0.0 && bubble_interval < cfd_dt)
     out_of_range("bubble_interval", bubble_interval, "0 or >= cfd_dt", "s");

@@ -7,6 +7,9 @@
 // eq. 3.25). Used by the bubble statistics' correlations (Darton's excess
 // gas U - U_mf): the 2D monolayer's own U_mf differs (the README's
 // fluidization curves).
+// Symbols: d_m particle diameter [m], rho_g and rho_p gas and particle
+// densities [kg/m^3], mu_pa_s gas viscosity [Pa s], g [m/s^2]. Range: Wen &
+// Yu fitted 0.001 < Re_mf < 4000 (about 0.01 < Ar < 1e8).
 #pragma once
 
 #include <cmath>

@@ -6,7 +6,8 @@
 // successor has ended:
 //   erupted  - it shares cells with the freeboard (it broke through the
 //              bed's surface),
-//   merged   - it shares cells with a bubble that kept another id,
+//   merged   - it shares cells with a bubble of the new census that took
+//              another id (kept from its own predecessor, or a new one),
 //   vanished - it shares no cell with any region (refilled by particles,
 //              or it moved more than its size between censuses).
 // The census interval must be short against D_b / u_b (a 2 cm bubble at

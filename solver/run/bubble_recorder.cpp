@@ -18,15 +18,25 @@ namespace {
 struct SeenBubble {
   long id;
   int cells;
-  double x_m, y_m;
+  double x_m, y_m, area_m2;
 };
 
-// The id of the seen bubble with region r's cells and centroid, or -1.
+// The id of the seen bubble with region r's cells and centroid (a restart
+// at a census instant: the same state), else of the nearest seen bubble
+// within its own radius (a restart between censuses), or -1.
 long matching_id(const BubbleRegion& r, const std::vector<SeenBubble>& seen) {
-  for (const SeenBubble& s : seen)
-    if (s.cells == r.cells && std::abs(s.x_m - r.x_m) < 1e-6 && std::abs(s.y_m - r.y_m) < 1e-6)
-      return s.id;
-  return -1;
+  long nearest = -1;
+  double best = 0.0;
+  for (const SeenBubble& s : seen) {
+    const double d = std::hypot(s.x_m - r.x_m, s.y_m - r.y_m);
+    if (s.cells == r.cells && d < 1e-6) return s.id;
+    const double radius = 0.5 * equivalent_diameter(s.area_m2);
+    if (d < radius && (nearest < 0 || d < best)) {
+      nearest = s.id;
+      best = d;
+    }
+  }
+  return nearest;
 }
 
 }  // namespace
@@ -52,25 +62,31 @@ std::string BubbleRecorder::resume(const Simulation& sim) {
   if (in && line != kBubblesHeader)
     throw CaseError("--restart: " + path_ + " has other columns than this bubblebed writes: "
                     "continue it with the bubblebed that made it, or start anew (--overwrite)");
-  const double t = sim.time();
+  // rows up to the restart (half a step of round-off in the written times),
+  // the bubbles of the last census at or before it
+  const double t = sim.time(), half_step = 0.5 * sim.case_parameters().cfd_dt;
   long next_id = 1;
+  double last_census = -1.0;
   std::vector<SeenBubble> seen;
   while (std::getline(in, line)) {
     if (std::count(line.begin(), line.end(), ',') != 9) continue;  // cut short by a failed write
     std::istringstream row(line);
-    double time = 0.0, x = 0.0, y = 0.0;
+    double time = 0.0, x = 0.0, y = 0.0, area = 0.0;
     long id = 0;
     int cells = 0;
     char comma = 0;
     std::string event;
     row >> time >> comma >> id >> comma;
     std::getline(row, event, ',');
-    row >> cells >> comma >> x >> comma >> y;
-    if (!row || !(time <= t * (1.0 + 1e-12))) continue;
+    row >> cells >> comma >> x >> comma >> y >> comma >> area;
+    if (!row || !(time <= t + half_step)) continue;
     kept += line + "\n";
     next_id = std::max(next_id, id + 1);
-    if (event == "present" && std::abs(time - t) <= 1e-9 * std::max(1.0, t))
-      seen.push_back({id, cells, x, y});
+    if (time > last_census + half_step) {  // a later census: forget the earlier one
+      last_census = time;
+      seen.clear();
+    }
+    if (event == "present") seen.push_back({id, cells, x, y, area});
   }
   const Case& c = sim.case_parameters();
   find_bubble_regions(sim.grid(), sim.coupling().porosity(), c.bubble_porosity, census_);
@@ -78,7 +94,7 @@ std::string BubbleRecorder::resume(const Simulation& sim) {
   for (std::size_t r = 0; r < ids.size(); ++r) {
     if (census_.regions[r].freeboard) continue;
     ids[r] = matching_id(census_.regions[r], seen);
-    if (ids[r] < 0) ids[r] = next_id++;
+    if (ids[r] < 0 || std::count(ids.begin(), ids.begin() + r, ids[r]) > 0) ids[r] = next_id++;
   }
   tracker_.resume(census_, ids, next_id);
   return kept;

@@ -5,9 +5,14 @@
 // erupted, merged or vanished, with its last census's shape):
 //   t_s,id,event,cells,x_m,y_m,area_m2,diameter_m,bottom_m,top_m
 // Flushed after every census, so an interrupted run keeps what it saw. A
-// restart keeps the rows up to its time and gives the bubbles of its
-// census the ids they had there (matched by cells and centroid); `bubblebed
-// analyze` turns the file into statistics (analysis/bubble_statistics.hpp).
+// restart keeps the rows up to its time and gives the bubbles of its state
+// ids: at a census instant (the periodic checkpoints, checkpoint_interval a
+// multiple of bubble_interval) the ids they had there, matched by cells and
+// centroid, and the file continues as if the run had not stopped; between
+// two censuses (an interrupt) the id of the nearest bubble of the last
+// census within its radius, else a new one (the bubbles of that census
+// that are not found get no end row). `bubblebed analyze` turns the file
+// into statistics (analysis/bubble_statistics.hpp).
 #pragma once
 
 #include <cstdio>

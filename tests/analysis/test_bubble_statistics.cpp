@@ -14,6 +14,7 @@
 #include "analysis/csv_table.hpp"
 #include "solver/measures/bubble_regions.hpp"
 #include "solver/measures/bubble_tracker.hpp"
+#include "solver/run/bubble_recorder.hpp"
 
 using namespace bubblebed;
 
@@ -97,7 +98,7 @@ TEST(BubbleStatistics, ReadsTheRecordersFileAndRefusesABadRow) {
   const std::string path = "bubble_statistics_test.csv";
   {
     std::ofstream f(path);
-    f << "t_s,id,event,cells,x_m,y_m,area_m2,diameter_m,bottom_m,top_m\n"
+    f << kBubblesHeader << "\n"  // the recorder's header (solver/run/bubble_recorder.hpp)
       << "0.01,3,present,5,0.045,0.05,0.0001,0.0113,0.04,0.06\n"
       << "0.02,3,erupted,5,0.045,0.05,0.0001,0.0113,0.04,0.06\n";
   }

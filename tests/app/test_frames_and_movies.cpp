@@ -143,13 +143,19 @@ TEST(FrameSpan, ARunAndItsRestartAndRenderDrawOnlyTheSpan) {
   EXPECT_EQ(video_frames("frame_span/run/particles.mp4"), 3);
   EXPECT_FALSE(fs::exists("frame_span/run/particles.gif"));
 
-  // a span the series does not reach: said, nothing drawn
+  // a span after the run's end: refused naming the key, nothing drawn
   const Outcome none = cli({"render", "frame_span/run", "--frame_scenes", "porosity",
                             "--frame_start", "1", "--frame_end", "0"});
   EXPECT_NE(none.code, 0);
-  EXPECT_NE(none.err.find("no saved instant to draw in frame_span/run: frame_start = 1 s, frame_end = 0 s (to the end), and the series holds t = 0 to 0.012 s"),
+  EXPECT_NE(none.err.find("frame_start = 1 is out of range: must be < end_time"),
             std::string::npos)
       << none.err;
+  // a span inside the run that the series does not reach: said
+  const Outcome gap = cli({"render", "frame_span/run", "--frame_scenes", "porosity",
+                           "--frame_start", "0.0125", "--frame_end", "0.0128", "--end_time", "0.02"});
+  EXPECT_NE(gap.code, 0);
+  EXPECT_NE(gap.err.find("no saved instant to draw in frame_span/run"), std::string::npos)
+      << gap.err;
   EXPECT_TRUE(frames("porosity_").empty());
 }
 

@@ -98,7 +98,8 @@ TEST(RunReport, OpensInHeadlessChromiumWithEveryPictureAndVideo) {
             std::string::npos);
   EXPECT_EQ(html.find(fs::absolute("report_run").string()), std::string::npos);
   const int media = count_of(html, "<img ") + count_of(html, "<video ");
-  EXPECT_GE(media, 12);  // 4 plots, 8 frames (and the animations, with ffmpeg)
+  EXPECT_EQ(media, 14);  // 4 plots, 8 frames, the gif and the mp4
+  EXPECT_EQ(count_of(html, "<video src=\"combined.mp4\""), 1);
 
   std::string log;
   const std::string dom = headless(page, "--dump-dom", log);

@@ -296,4 +296,20 @@ TEST(RunCommand, BubbleCensusesContinueAcrossARestart) {
     else if (before.count(id)) across.insert(id);
   }
   EXPECT_FALSE(across.empty()) << whole.substr(0, 2000);
+
+  // a restart between two censuses (0.1525 s): the bubble of 0.15 s keeps its id
+  fs::remove_all("small_run/run");
+  ASSERT_EQ(with({"--end_time", "0.1525"}).code, 0);
+  ASSERT_EQ(with({"--restart", "--end_time", "0.3"}).code, 0);
+  std::istringstream again(file_bytes("small_run/run/bubbles.csv"));
+  std::getline(again, line);
+  std::set<long> at_015, at_016;
+  while (std::getline(again, line)) {
+    const double t = std::stod(line);
+    const long id = std::stol(line.substr(line.find(',') + 1));
+    if (std::abs(t - 0.15) < 1e-9) at_015.insert(id);
+    if (std::abs(t - 0.16) < 1e-9) at_016.insert(id);
+  }
+  ASSERT_FALSE(at_015.empty());
+  EXPECT_EQ(at_015, at_016);  // the same bubble on both sides of the restart
 }
