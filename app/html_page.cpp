@@ -1,5 +1,9 @@
 #include "app/html_page.hpp"
 
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
 #include "app/markdown_html.hpp"
 
 namespace bubblebed {
@@ -56,6 +60,21 @@ std::string html_document(const std::string& title, const std::string& body) {
          "</script>\n</head>\n<body data-media=\"pending\">\n<h1>" + html_escape(title) +
          "</h1>\n<p id=\"media-status\">Checking the pictures and videos of this page ...</p>\n" +
          body + "</body>\n</html>\n";
+}
+
+std::string write_html_page(const std::string& path, const std::string& title,
+                            const std::string& body) {
+  std::ofstream out(path);
+  out << html_document(title, body);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  return path;
+}
+
+std::string page_source_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 std::string html_figure(const std::string& src, const std::string& caption) {

@@ -12,6 +12,14 @@ namespace bubblebed {
 
 std::string html_document(const std::string& title, const std::string& body);
 
+// Writes html_document(title, body) to `path`; returns the path; throws
+// std::runtime_error when it cannot be written.
+std::string write_html_page(const std::string& path, const std::string& title,
+                            const std::string& body);
+
+// The text of a file the page shows ("" when it is missing).
+std::string page_source_text(const std::string& path);
+
 // <figure> of a picture (a link to it full size) with its caption.
 std::string html_figure(const std::string& src, const std::string& caption);
 

@@ -23,12 +23,7 @@ namespace {
 // The frames shown in the strip [choice: a row that fits a screen].
 constexpr int kStripFrames = 8;
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& file) { return page_source_text(file.string()); }
 
 // "key = value  # help" lines of to_toml, by key: (value, help).
 std::map<std::string, std::pair<std::string, std::string>> toml_values(const Case& c) {
@@ -221,11 +216,8 @@ std::string write_run_report(const std::string& run_dir) {
       plots_section(dir) + frames_section(dir) + animation_section(dir, poster_frame(dir)) +
       time_split_section(dir) + files_section(dir);
   const fs::path file = dir / "report.html";
-  std::ofstream out(file);
   const std::string name = dir.lexically_normal().filename().string();
-  out << html_document("bubblebed run: " + (name.empty() ? run_dir : name), body);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-  return file.string();
+  return write_html_page(file.string(), "bubblebed run: " + (name.empty() ? run_dir : name), body);
 }
 
 }  // namespace bubblebed

@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string read_text(const fs::path& file) { return page_source_text(file.string()); }
 
 // The case of a point: the one its run was made with, else the planned one.
 fs::path case_of(const fs::path& dir, const std::string& name) {
@@ -103,11 +98,8 @@ std::string write_sweep_report(const std::string& sweep_dir, const std::vector<s
                     : markdown_to_html(wall)) +
       "<h2>The runs</h2>\n" + runs(dir, names);
   const fs::path file = dir / "report.html";
-  std::ofstream out(file);
   const std::string name = dir.lexically_normal().filename().string();
-  out << html_document("bubblebed sweep: " + (name.empty() ? sweep_dir : name), body);
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-  return file.string();
+  return write_html_page(file.string(), "bubblebed sweep: " + (name.empty() ? sweep_dir : name), body);
 }
 
 }  // namespace bubblebed

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
+#include "tests/app/cli_outcome.hpp"
 #include "app/run_snapshot.hpp"
 #include "solver/run/module_parameters.hpp"
 #include "solver/run/packing.hpp"
@@ -24,20 +24,6 @@ using namespace bubblebed;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
-Outcome cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "bubblebed");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
 
 // `bubblebed run` of the small bed of the run tests (100 particles, 0.02 m
 // wide, 4 x 108 cells) into DIR/run, small frames.

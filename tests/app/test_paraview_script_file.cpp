@@ -11,26 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
+#include "tests/app/cli_outcome.hpp"
 
 using namespace bubblebed;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
-Outcome cli(std::vector<std::string> args) {
-  args.insert(args.begin(), "bubblebed");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
 
 // `bubblebed run` of a small bed (100 particles, 0.02 m wide, 4 x 108
 // cells) for 4 ms into paraview_script/RUN, no frames or movies.

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
+#include "tests/app/cli_outcome.hpp"
 #include "app/markdown_html.hpp"
 #include "render/png_file.hpp"
 
@@ -58,14 +58,9 @@ std::string headless(const std::string& page, const std::string& what, std::stri
   return read_text("report_test.out");
 }
 
-int run(std::vector<std::string> args) {
-  args.insert(args.begin(), "bubblebed");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  EXPECT_EQ(code, 0) << err.str();
-  return code;
+void run(const std::vector<std::string>& args) {
+  const Outcome o = cli(args);
+  EXPECT_EQ(o.code, 0) << o.err;
 }
 
 }  // namespace

@@ -1,0 +1,27 @@
+// `bubblebed ARGS...` run in the test's process (app/cli.hpp), its exit
+// code and what it printed: the app tests' one way to call the CLI.
+#pragma once
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+
+namespace bubblebed {
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+inline Outcome cli(std::vector<std::string> args) {
+  args.insert(args.begin(), "bubblebed");
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+}  // namespace bubblebed
