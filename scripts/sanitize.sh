@@ -4,8 +4,12 @@
 # conversions out of range included, -fno-sanitize-recover: the first
 # finding stops the process) in RelWithDebInfo into build-sanitize/ (or
 # $SANITIZE_BUILD_DIR). Runs
-#   1. the whole test suite (about 5 min; the fluidization plateau, 1.3 s
-#      of the paper's bed, is 3 of them);
+#   1. the test suite (about 8 min) but for its two long physics tests,
+#      the fluidization plateau (1.3 s of the paper's bed with the coupled
+#      scheme, 236 s sanitized) and a lone particle's terminal velocity
+#      (73 s): their code is run sanitized by the coupling tests and the
+#      0.3 s run below, and the Release suite checks their physics; with
+#      them the CI passed 30 min (33 min 53 s at 28ddf89);
 #   2. the default bed packed and fluidized for 0.3 s at U = 2 m/s (the
 #      heap overflow of issue 9 came from particles thrown into the top
 #      row of cells), which must end with exit code 0 or 3 (a stability
@@ -17,7 +21,8 @@ build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 "$root/scripts/install-deps.sh"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUBBLEBED_SANITIZE=ON
 cmake --build "$build" -j "$(nproc)"
-(cd "$build" && ctest --output-on-failure -j 1 --timeout 900)
+long_physics='^(FluidizationCurve\.CoupledSchemePlateauIsTheBuoyantWeight|TerminalVelocity\.LoneParticleInStillGasReachesTheRootOfTheForceBalance)$'
+(cd "$build" && ctest --output-on-failure -j 1 --timeout 900 -E "$long_physics")
 
 app="$build/app/bubblebed"
 out="$build/sanitize_run"
