@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli.hpp"
+#include "tests/app/cli_outcome.hpp"
 #include "render/series_reader.hpp"
 #include "solver/run/checkpoint.hpp"
 
@@ -28,22 +28,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
+// The command on the small bed, into small_run/.
 Outcome bubblebed_cli(std::vector<std::string> args) {
   const std::vector<std::string> small = {
       "--domain_width", "0.02", "--particle_count", "100", "--grid_nx", "4",
       "--pack_file", "small_run/packed.bbck", "--run_dir", "small_run/run", "--threads", "1"};
   args.insert(args.end(), small.begin(), small.end());
-  args.insert(args.begin(), "bubblebed");
-  std::vector<const char*> argv;
-  for (const auto& a : args) argv.push_back(a.c_str());
-  std::ostringstream out, err;
-  const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
+  return cli(args);
 }
 
 std::string file_bytes(const fs::path& p) {
