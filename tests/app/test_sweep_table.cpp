@@ -1,0 +1,58 @@
+// A sweep given by a `[sweep]` table of a case file (the sweep command's
+// options in its own TOML section, read by CLI11 as the options of the
+// `sweep` subcommand): the points and the base case come from the file,
+// other commands read the same file and leave the table alone, and an
+// unknown key of the table is refused naming it.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tests/app/cli_outcome.hpp"
+
+using namespace bubblebed;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST(SweepTable, ACaseFileCarriesTheAxesOfItsSweep) {
+  fs::remove_all("sweep_table");
+  fs::create_directories("sweep_table");
+  const std::string table =
+      "domain_width = 0.02\nparticle_count = 100\ngrid_nx = 4\nend_time = 0.01\n"
+      "pack_file = \"sweep_table/packed.bbck\"\n\n[sweep]\n"
+      "sweep = [\"inlet_velocity=0.5:0.6:0.1\", \"coupling=coupled,decoupled\"]\n"
+      "sweep_dir = \"sweep_table/sw\"\nengine = \"parallel\"\n";
+  std::ofstream("sweep_table/class.toml") << table;
+  const Outcome o = cli({"sweep", "--case", "sweep_table/class.toml"});
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(read_text("sweep_table/sw/points.csv"),
+            "name,inlet_velocity,coupling\n"
+            "inlet_velocity_0.5__coupling_coupled,0.5,coupled\n"
+            "inlet_velocity_0.5__coupling_decoupled,0.5,decoupled\n"
+            "inlet_velocity_0.6__coupling_coupled,0.6,coupled\n"
+            "inlet_velocity_0.6__coupling_decoupled,0.6,decoupled\n");
+  EXPECT_NE(read_text("sweep_table/sw/cases/inlet_velocity_0.6__coupling_coupled.toml")
+                .find("domain_width = 0.02"),
+            std::string::npos);
+  // another command reads the same file and leaves the table alone
+  EXPECT_EQ(cli({"case", "--check", "--case", "sweep_table/class.toml"}).code, 0);
+  // an unknown key of the table is an error naming it
+  std::ofstream("sweep_table/typo.toml") << table << "engin = \"local\"\n";
+  const Outcome typo = cli({"sweep", "--case", "sweep_table/typo.toml"});
+  EXPECT_NE(typo.code, 0);
+  EXPECT_NE(typo.err.find("unknown key 'sweep.engin' in case file sweep_table/typo.toml"),
+            std::string::npos)
+      << typo.err;
+}
