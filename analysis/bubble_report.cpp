@@ -19,8 +19,9 @@ void write_rise(const BubbleStatistics& b, std::ostream& out) {
       << spread(b.rise_coefficient, 3) << " against " << fixed(kRiseCoefficient2D, 1)
       << " for an isolated 2D bubble (Pyle & Harrison 1967) and " << fixed(kRiseCoefficient3D, 3)
       << " in 3D; less the excess gas U - U_mf = " << fixed(c.inlet_velocity - c.minimum_fluidization, 3)
-      << " m/s (Davidson & Harrison's bubbling bed; U_mf of Wen & Yu " << fixed(c.minimum_fluidization, 3)
-      << " m/s): " << spread(b.swarm_coefficient, 3) << "\n";
+      << " m/s (Davidson & Harrison's bubbling bed; U_mf " << fixed(c.minimum_fluidization, 3)
+      << " m/s, " << c.minimum_fluidization_source << "): " << spread(b.swarm_coefficient, 3)
+      << "\n";
 }
 
 void write_sizes(const BubbleStatistics& b, std::ostream& out) {

@@ -38,7 +38,8 @@ std::vector<BubbleRow> read_bubble_rows(const std::string& path);
 
 struct BubbleConditions {
   double inlet_velocity = 0.0;          // m/s, U
-  double minimum_fluidization = 0.0;    // m/s, U_mf (Wen & Yu for the correlations)
+  double minimum_fluidization = 0.0;    // m/s, U_mf of the correlations
+  std::string minimum_fluidization_source = "Wen & Yu";  // where U_mf came from
   double gravity = 9.81;                // m/s2
   int min_cells = 4;                    // bubble_min_cells
   double census_interval_s = 0.01;      // bubble_interval

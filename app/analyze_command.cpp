@@ -67,8 +67,12 @@ BubbleStatistics analyze_bubbles(const fs::path& dir, const Case& c, const RunSe
     return {};
   BubbleConditions b;
   b.inlet_velocity = c.inlet_velocity;
-  b.minimum_fluidization = wen_yu_minimum_fluidization(
-      c.particle_diameter, c.gas_density, c.particle_density, c.gas_viscosity, c.gravity);
+  const bool given = c.minimum_fluidization_velocity > 0.0;
+  b.minimum_fluidization = given ? c.minimum_fluidization_velocity
+                                 : wen_yu_minimum_fluidization(c.particle_diameter, c.gas_density,
+                                                               c.particle_density, c.gas_viscosity,
+                                                               c.gravity);
+  b.minimum_fluidization_source = given ? "minimum_fluidization_velocity" : "Wen & Yu";
   b.gravity = c.gravity;
   b.min_cells = c.bubble_min_cells;
   b.census_interval_s = c.bubble_interval;

@@ -34,7 +34,7 @@ constexpr const char* kNotPacking[] = {
     "coupling", "kernel_length", "kernel_lambda", "porosity_min", "local_porosity_interval",
     "kernel_precision", "kernel_wall_correction", "end_time", "diagnostics_interval",
     "checkpoint_interval", "probe_height", "bubble_porosity", "emulsion_porosity",
-    "bubble_interval", "bubble_min_cells", "output_interval", "output_fields", "frame_interval",
+    "bubble_interval", "bubble_min_cells", "minimum_fluidization_velocity", "output_interval", "output_fields", "frame_interval",
     "frame_start", "frame_end", "frame_scenes", "frame_colour",
     "frame_width", "frame_height", "frame_view_height", "frame_speed_max", "movie_fps",
     "movie_formats"};

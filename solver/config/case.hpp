@@ -79,6 +79,7 @@ struct Case {
   double emulsion_porosity = 0.6;      // -, eps_g below which a cell is emulsion [choice]
   double bubble_interval = 0.01;       // s between bubble censuses (bubbles.csv), 0 = none
   int bubble_min_cells = 4;            // -, smallest bubble counted in the statistics [choice: 2 x 2 cells]
+  double minimum_fluidization_velocity = 0.0;  // m/s, U_mf of the bubble correlations, 0 = Wen & Yu [choice]
 
   // Output (render/): ParaView series, frames, animations.
   double output_interval = 0.02;       // s between .vtu/.vti files, 0 = none

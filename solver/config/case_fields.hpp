@@ -100,6 +100,10 @@ void for_each_case_field(CaseT& c, Visit&& f) {
   f("bubble_min_cells", c.bubble_min_cells,
     "smallest bubble of the statistics, in grid cells [-], >= 1 (4: a 2 x 2 block, the "
     "smallest region whose size the grid resolves)");
+  f("minimum_fluidization_velocity", c.minimum_fluidization_velocity,
+    "U_mf of the bubble correlations (Darton's excess gas U - U_mf) [m/s], >= 0, 0 = Wen & Yu "
+    "(1966) from the particles and the gas (0.51 m/s for the paper's; the model bed's own, from "
+    "a U sweep, is about 0.75 m/s: docs/exercises/1_onset_of_bubbling.md)");
   f("output_interval", c.output_interval,
     "simulated time between ParaView files (particles.pvd, fields.pvd) [s], 0 = none");
   f("output_fields", c.output_fields,

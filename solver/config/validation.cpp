@@ -209,6 +209,7 @@ void Case::validate() const {
   if (bubble_interval > 0.0 && bubble_interval < cfd_dt)
     out_of_range("bubble_interval", bubble_interval, "0 or >= cfd_dt", "s");
   if (bubble_min_cells < 1) out_of_range("bubble_min_cells", bubble_min_cells, ">= 1", "-");
+  require_non_negative("minimum_fluidization_velocity", minimum_fluidization_velocity, "m/s");
   check_output(*this);
   require_in_open("pack_fill_fraction", pack_fill_fraction, 0.0, kMaxInsertionAreaFraction, "-");
   require_positive("pack_ke_threshold", pack_ke_threshold, "J");

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "app/analyze_command.hpp"
+#include "solver/laws/minimum_fluidization.hpp"
 
 using namespace bubblebed;
 namespace fs = std::filesystem;
@@ -273,4 +274,15 @@ TEST(AnalyzeCommand, BubbleStatisticsOfAKnownTrain) {
   EXPECT_TRUE(fs::exists(dir.path / "analysis_bubble_sizes.csv"));
   EXPECT_TRUE(fs::exists(dir.path / "bubble_rise.png"));
   EXPECT_TRUE(fs::exists(dir.path / "bubble_sizes.png"));
+  // the correlations' U_mf as chosen: 0.75 m/s, the excess gas 0.15 m/s
+  const double wen_yu = wen_yu_minimum_fluidization(1.545e-3, 1.28, 1150.0, 1.7e-5, 9.81);
+  EXPECT_NEAR(steady_value(csv, "bubbles", "rise_coefficient_less_excess_gas", "mean"),
+              (0.3 - (0.9 - wen_yu)) / std::sqrt(9.81 * d), 1e-6);  // the default: Wen & Yu
+  dir.write("case.toml", std::string(kCaseToml) + "minimum_fluidization_velocity = 0.75\n");
+  const Outcome chosen = analyze(dir);
+  ASSERT_EQ(chosen.code, 0) << chosen.err;
+  EXPECT_NE(chosen.out.find("U_mf 0.750 m/s, minimum_fluidization_velocity"), std::string::npos);
+  EXPECT_NEAR(steady_value(read_text(dir.path / "analysis_steady.csv"), "bubbles",
+                           "rise_coefficient_less_excess_gas", "mean"),
+              (0.3 - 0.15) / std::sqrt(9.81 * d), 1e-6);
 }
