@@ -2,6 +2,7 @@
 // code and what it printed: the app tests' one way to call the CLI.
 #pragma once
 
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +23,14 @@ inline Outcome cli(std::vector<std::string> args) {
   std::ostringstream out, err;
   const int code = run_cli(static_cast<int>(argv.size()), argv.data(), out, err);
   return {code, out.str(), err.str()};
+}
+
+// The whole text of a file ("" when it is missing).
+inline std::string file_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace bubblebed
