@@ -13,6 +13,7 @@ add_library(bubblebed_analysis STATIC
   accuracy_errors.cpp
   analysis_summary.cpp
   csv_table.cpp
+  csv_tail.cpp
   experiment.cpp
   report.cpp
   run_analysis.cpp

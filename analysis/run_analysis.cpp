@@ -93,11 +93,14 @@ RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment
          << window_stats(raw_pressure).range
          << " Pa in 3-6 s";
   a.smoothing = line.str();
+  // a bed other than the experiment's comes with no experiment series
   SignalComparison solids = solids_fraction_signal(run.probe_height);
+  solids.has_experiment = !experiment.solids_fraction.t_s.empty();
   solids.run = analyze_signal(run.solids_fraction, solids.start_s, solids.end_s, run.step_s, false);
   solids.experiment = analyze_signal(experiment.solids_fraction, solids.start_s, solids.end_s,
                                      kExperimentStep, false);
   SignalComparison pressure = pressure_signal(run.probe_height);
+  pressure.has_experiment = !experiment.relative_pressure.t_s.empty();
   pressure.run = analyze_signal(run.pressure, pressure.start_s, pressure.end_s, run.step_s, true);
   pressure.experiment = analyze_signal(experiment.relative_pressure, pressure.start_s,
                                        pressure.end_s, kExperimentStep, false);
@@ -110,13 +113,13 @@ RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment
     SignalComparison h = bed_height_signal(measure);
     h.run = analyze_signal(*series, h.start_s, h.end_s, run.step_s, false);
     // The experiment is compared once, with the default measure.
-    h.has_experiment = measure == "p99";
+    h.has_experiment = measure == "p99" && !experiment.bed_height.t_s.empty();
     if (h.has_experiment)
       h.experiment = analyze_signal(experiment.bed_height, h.start_s, h.end_s, kExperimentStep,
                                     false);
-    (h.has_experiment ? a.signals : a.other_bed_heights).push_back(h);
+    (measure == "p99" ? a.signals : a.other_bed_heights).push_back(h);
   }
-  if (run.probe_height != kExperimentProbeHeight)
+  if (run.probe_height != kExperimentProbeHeight && !experiment.solids_fraction.t_s.empty())
     a.notes.push_back("the run's probe is at " + probe_label(run.probe_height) +
                       ", the experiment's at " + probe_label(kExperimentProbeHeight) +
                       ": the solids fraction and the pressure compare different heights");

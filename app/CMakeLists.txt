@@ -24,6 +24,7 @@ add_library(bubblebed_cli STATIC
   command/version.cpp
   jobs/child_runs.cpp
   jobs/run_outcome.cpp
+  run/live_view.cpp
   run/pack_command.cpp
   run/render_command.cpp
   run/restart_case.cpp

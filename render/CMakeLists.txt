@@ -11,6 +11,7 @@ add_library(bubblebed_render STATIC
   bubble_plots.cpp
   colour_maps.cpp
   layout.cpp
+  live_state.cpp
   movie.cpp
   offscreen_window.cpp
   output_fields.cpp

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "analysis/spectrum.hpp"
+#include "analysis/text_format.hpp"
 #include "render/bubble_plots.hpp"
 #include "render/plots.hpp"
 
@@ -43,31 +44,35 @@ std::vector<std::string> write_analysis_plots(const std::string& dir, const RunS
     return s.t_s.empty() ? s : moving_average(s, kRunSmoothing);
   };
   const std::string sim = "simulation (20 ms average)";
+  // the experiment's series beside the run's, where the bed is the experiment's
+  const auto with_experiment = [](std::vector<render::Series> lines, const bubblebed::Series& e) {
+    if (!e.t_s.empty())
+      lines.push_back(line("experiment (van Wachem et al. 2001)", e, LineStyle::markers));
+    return lines;
+  };
   std::vector<render::Series> heights = {line(sim + ", 99% height", smooth(raw.bed_height_p99), LineStyle::solid)};
   if (!raw.bed_height_profile.t_s.empty())
     heights.push_back(line(sim + ", profile surface", smooth(raw.bed_height_profile), LineStyle::dotted));
-  heights.push_back(line("experiment (van Wachem et al. 2001)", experiment.bed_height, LineStyle::markers));
-  plot_lines(path("bed_height.png"), "Bed height", "time [s]", "bed height [m]", heights);
+  plot_lines(path("bed_height.png"), "Bed height", "time [s]", "bed height [m]",
+             with_experiment(heights, experiment.bed_height));
 
-  plot_lines(path("solids_fraction.png"), "Solids fraction at 45 mm", "time [s]",
+  const std::string probe = format_number("%.*g", 1e3 * raw.probe_height, 6) + " mm";
+  plot_lines(path("solids_fraction.png"), "Solids fraction at " + probe, "time [s]",
              "solids fraction [-]",
-             {line(sim, smooth(raw.solids_fraction), LineStyle::solid),
-              line("experiment (van Wachem et al. 2001)", experiment.solids_fraction,
-                   LineStyle::markers)});
+             with_experiment({line(sim, smooth(raw.solids_fraction), LineStyle::solid)},
+                             experiment.solids_fraction));
 
   // relative pressure: minus the mean over the paper's window 3-6 s
   const bubblebed::Series p = smooth(raw.pressure);
   const bubblebed::Series window = clip_to_window(p, 3.0, 6.0);
   const double mean = window.t_s.size() >= 2 ? window_stats(window).mean : 0.0;
-  plot_lines(path("relative_pressure.png"), "Relative pressure at 45 mm", "time [s]",
+  plot_lines(path("relative_pressure.png"), "Relative pressure at " + probe, "time [s]",
              "pressure - mean [Pa]",
-             {line(sim, p, LineStyle::solid, mean),
-              line("experiment (van Wachem et al. 2001)", experiment.relative_pressure,
-                   LineStyle::markers)});
+             with_experiment({line(sim, p, LineStyle::solid, mean)}, experiment.relative_pressure));
 
   std::vector<render::Series> spectra;
   for (const SignalComparison& c : analysis.signals) {
-    if (c.name != "relative_pressure_45mm") continue;
+    if (c.name.rfind("relative_pressure_", 0) != 0) continue;
     if (!c.run.spectrum.power.empty())
       spectra.push_back(spectrum_line("simulation, 3-6 s", c.run.spectrum, 20.0, LineStyle::solid));
     if (!c.experiment.spectrum.power.empty())

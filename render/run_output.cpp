@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "render/live_state.hpp"
 #include "render/movie.hpp"
 #include "render/series_writer.hpp"
 #include "solver/util/stopwatch.hpp"
@@ -30,13 +31,14 @@ void add(FrameTiming& a, const FrameTiming& b) {
 
 
 RunOutput::RunOutput(const std::string& run_dir, const OutputOptions& options, double bed_width,
-                     double bed_height, bool restart, double restart_time)
+                     double bed_height, bool restart, double restart_time, LiveState* live)
     : dir_(run_dir),
       options_(options),
       width_(bed_width),
       height_(bed_height),
       restart_(restart),
-      restart_time_(restart_time) {
+      restart_time_(restart_time),
+      live_(live) {
   if (options_.frames) fs::create_directories(fs::path(dir_) / "frames");
   drawn_.resize(options_.scenes.size());
   worker_ = std::thread([this] { work(); });
@@ -95,17 +97,20 @@ void RunOutput::work() {
         ++stats_.series_written;
       }
       if (s.frame) {
+        std::vector<std::string> files;  // relative to the run directory
         for (std::size_t k = 0; k < renderers.size(); ++k) {
           char name[64];
           std::snprintf(name, sizeof name, "%s_%06ld.png", name_of(kScenes, options_.scenes[k]),
                         s.frame_index);
-          const std::string path = (fs::path(dir_) / "frames" / name).string();
+          files.push_back((fs::path("frames") / name).string());
+          const std::string path = (fs::path(dir_) / files.back()).string();
           const FrameTiming t = renderers[k]->render_png(&pf, &ff, path);
           std::lock_guard<std::mutex> lock(mutex_);
           add(stats_.frame_ms, t);
           ++stats_.frames_written;
           drawn_[k].push_back(path);
         }
+        if (live_) write_live_state(files, s.time);
       }
       std::lock_guard<std::mutex> lock(mutex_);
       queue_.pop_front();
@@ -140,6 +145,16 @@ OutputStats RunOutput::finish() {
     }
   }
   return stats_;
+}
+
+void RunOutput::write_live_state(const std::vector<std::string>& files, double time) {
+  try {
+    live_->frame_written(files, time);
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_.notes.push_back(std::string("the live page is no longer updated: ") + e.what());
+    live_ = nullptr;
+  }
 }
 
 std::vector<std::string> RunOutput::movie_frames(std::size_t k) const {
@@ -233,6 +248,7 @@ OutputStats render_saved_series(const std::string& run_dir, const OutputOptions&
     Snapshot s;
     s.frame = true;
     s.frame_index = i.index;
+    s.time = i.time;
     if (i.particles) s.particles = load_particles((dir / i.particles->file).string());
     if (i.fields) s.fields = load_fields((dir / i.fields->file).string());
     out.submit(std::move(s));

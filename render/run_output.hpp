@@ -6,7 +6,8 @@
 // series with their .pvd files and the PNG frames while the solver runs
 // on. The queue holds at most two snapshots: when drawing falls behind, the
 // solver waits, and that wait is measured and reported. finish() drains
-// the queue and makes the animations.
+// the queue and makes the animations. With a live state (live_state.hpp),
+// the worker tells it of each frame once the frame's files are complete.
 #pragma once
 
 #include <condition_variable>
@@ -22,6 +23,8 @@
 #include "render/series_reader.hpp"
 
 namespace bubblebed::render {
+
+class LiveState;
 
 // The time span frames are drawn in (frame_start, frame_end).
 struct FrameSpan {
@@ -52,6 +55,7 @@ struct Snapshot {
   bool series = false;  // write it to the series
   bool frame = false;   // draw it
   long frame_index = 0; // frames/<scene>_<index>.png
+  double time = 0.0;    // s, the instant's simulated time
 };
 
 struct OutputStats {
@@ -64,9 +68,11 @@ struct OutputStats {
 
 class RunOutput {
  public:
-  // Series resume after `restart_time` when restarting (entries up to it kept).
+  // Series resume after `restart_time` when restarting (entries up to it
+  // kept). `live`, if any, is told of every frame on the output thread, and
+  // must outlive this.
   RunOutput(const std::string& run_dir, const OutputOptions& options, double bed_width,
-            double bed_height, bool restart, double restart_time);
+            double bed_height, bool restart, double restart_time, LiveState* live = nullptr);
   ~RunOutput();
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -83,12 +89,16 @@ class RunOutput {
   // all in frames/ (the part before the restart too), else the ones drawn
   // here (bubblebed render: the span's, not the run's frames beside them).
   std::vector<std::string> movie_frames(std::size_t k) const;
+  // Tells the live page of a frame; a page that cannot be written is a
+  // note, and is left alone from then on: a viewing aid does not stop a run.
+  void write_live_state(const std::vector<std::string>& files, double time);
 
   std::string dir_;
   OutputOptions options_;
   double width_, height_;
   bool restart_;
   double restart_time_;
+  LiveState* live_;
   std::deque<Snapshot> queue_;
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -23,9 +23,11 @@ build="${SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUBBLEBED_SANITIZE=ON \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG"
 cmake --build "$build" -j "$(nproc)"
-# the docs' commands run in the release build (test.sh); under the sanitizers
-# they would take most of CI's time and test no code the suite does not
-long_physics='^(FluidizationCurve\.CoupledSchemePlateauIsTheBuoyantWeight|TerminalVelocity\.LoneParticleInStillGasReachesTheRootOfTheForceBalance|Docs\.RunnableCommandBlocksRun)$'
+# the docs' commands, the notebooks' sweeps and the scenes' longer runs run
+# in the release build (test.sh); under the sanitizers they would take much
+# of CI's time and test no code the suite does not (the spout's jet inlet
+# and the live page run here too)
+long_physics='^(FluidizationCurve\.CoupledSchemePlateauIsTheBuoyantWeight|TerminalVelocity\.LoneParticleInStillGasReachesTheRootOfTheForceBalance|Docs\.RunnableCommandBlocksRun|Notebooks\.RunOnSmallSweeps|CaseLibrary\.TheBubblingAndSluggingBedsFluidize|CaseLibrary\.TheFixedBedRestsAndCarriesPartOfItsWeight)$'
 # two test binaries side by side (the tests of one binary take turns:
 # tests/CMakeLists.txt), their threads waiting passively so that neither
 # spins on the core the other needs

@@ -26,3 +26,6 @@ add_test(NAME Docs.RunnableCommandBlocksRun
          COMMAND ${BUBBLEBED_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/docs/run_doc_commands.py
                  --app $<TARGET_FILE:bubblebed> --source ${PROJECT_SOURCE_DIR})
 set_tests_properties(Docs.RunnableCommandBlocksRun PROPERTIES TIMEOUT 900)
+
+# The students' notebooks and their helper, on small sweeps (tests/notebooks/).
+add_subdirectory(notebooks)

@@ -19,6 +19,7 @@
 #include "report/run_report.hpp"
 #include "solver/config/case_keys.hpp"
 #include "solver/laws/minimum_fluidization.hpp"
+#include "solver/run/module_parameters.hpp"
 #include "solver/util/durable_file.hpp"
 
 namespace bubblebed {
@@ -77,7 +78,8 @@ BubbleStatistics analyze_bubbles(const fs::path& dir, const Case& c, const RunSe
       !(c.bubble_interval > 0.0))
     return {};
   BubbleConditions b;
-  b.inlet_velocity = c.inlet_velocity;
+  // a jet's: the mean over the width, the gas the bed takes in all
+  b.inlet_velocity = module_parameters(c).gas.inlet.mean(c.domain_width);
   const bool given = c.minimum_fluidization_velocity > 0.0;
   b.minimum_fluidization = given ? c.minimum_fluidization_velocity
                                  : wen_yu_minimum_fluidization(c.particle_diameter, c.gas_density,
@@ -105,6 +107,18 @@ void write_bubble_tables(const fs::path& dir, const BubbleStatistics& b) {
   write_file(dir / "analysis_bubble_rises.csv", rises.str());
 }
 
+// The experiment's figures compare with the run only in the experiment's
+// bed: its width, its uniform inlet, and the paper's count and size of
+// particles (a smaller classroom bed, or another scene of cases/, has its
+// own figures alone).
+bool in_the_experiments_bed(const Case& c) {
+  const Case paper;
+  return c.domain_width == paper.domain_width && c.inlet_profile == paper.inlet_profile &&
+         c.particle_count == paper.particle_count &&
+         c.particle_diameter == paper.particle_diameter &&
+         c.particle_density == paper.particle_density;
+}
+
 }  // namespace
 
 ExitCode analyze_command(const std::string& run_dir, std::ostream& out, std::ostream& err) {
@@ -113,7 +127,9 @@ ExitCode analyze_command(const std::string& run_dir, std::ostream& out, std::ost
   const Case c = read_case_file((dir / "case.toml").string()).c;
   const RunSeries run = read_run_series(dir / "diagnostics.csv", c.probe_height, notes);
   check_end_time(c, run, notes);
-  RunAnalysis a = analyze_run(run, embedded_experiment());
+  const bool paper_bed = in_the_experiments_bed(c);
+  const ExperimentSeries experiment = paper_bed ? embedded_experiment() : ExperimentSeries{};
+  RunAnalysis a = analyze_run(run, experiment);
   const std::vector<BubbleRow> bubbles = bubble_rows(dir);
   a.bubbles = analyze_bubbles(dir, c, run, bubbles);
   a.title = run_dir;
@@ -121,6 +137,9 @@ ExitCode analyze_command(const std::string& run_dir, std::ostream& out, std::ost
   a.notes.insert(a.notes.begin(), notes.begin(), notes.end());
   const RunExtent extent = run_extent(run, bubbles);
   a.summary = summary_lines(a, run, extent);
+  if (!paper_bed)
+    a.summary.push_back("  the figures are the run's alone: the bed is not the experiment's (its "
+                        "width, or the count or size of its particles, are not the paper's)");
   std::ostringstream markdown, csv, spectra, steady;
   write_markdown(a, markdown);
   write_csv(a, csv);
@@ -138,7 +157,7 @@ ExitCode analyze_command(const std::string& run_dir, std::ostream& out, std::ost
     if (!short_run || n.find("missing (no data in it)") == std::string::npos)
       err << "warning: " << n << "\n";
   std::string plots;
-  for (const auto& png : render::write_analysis_plots(run_dir, run, embedded_experiment(), a))
+  for (const auto& png : render::write_analysis_plots(run_dir, run, experiment, a))
     plots += (plots.empty() ? "" : ", ") + fs::path(png).filename().string();
   const std::string report = write_run_report(run_dir, c);
   out << "analyze: wrote " << (dir / "analysis.md").string()

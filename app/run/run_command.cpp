@@ -10,12 +10,14 @@
 #include <sstream>
 
 #include "app/case/case_options.hpp"
+#include "app/run/live_view.hpp"
 #include "app/run/pack_command.hpp"
 #include "app/run/render_command.hpp"
 #include "app/run/resident_memory.hpp"
 #include "app/run/restart_case.hpp"
 #include "app/run/run_lock.hpp"
 #include "app/run/run_observers.hpp"
+#include "report/live_page.hpp"
 #include "solver/config/startup_report.hpp"
 #include "solver/run/bubble_recorder.hpp"
 #include "solver/run/checkpoint.hpp"
@@ -163,7 +165,7 @@ void remove_old_outputs(const fs::path& dir) {
   if (!fs::is_directory(dir)) return;
   for (const char* old : {"particles", "particles.pvd", "fields", "fields.pvd", "frames",
                           "open_in_paraview.py", "bubbles.csv", "report.html", "summary.txt",
-                          kStoppedFile})
+                          kStoppedFile, kLivePageFile, render::kLiveStateFile})
     fs::remove_all(dir / old);
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string(), ext = e.path().extension().string();
@@ -210,19 +212,27 @@ void report_start(const Case& c, const ModuleParameters& m, std::ostream& out) {
 }
 
 // The run directory before the loop: the old run's outputs removed
-// (--overwrite), the case, the ParaView script.
-void prepare_run_dir(const Case& c, const RunFiles& f, RunStart start) {
+// (--overwrite), the case, the ParaView script, the live page (--live; a
+// restart without it removes the page of the run's earlier part, which
+// would show a run that has ended).
+void prepare_run_dir(const Case& c, const RunFiles& f, RunStart start, bool live) {
   if (start == RunStart::Overwrite) remove_old_outputs(f.dir);
   fs::create_directories(f.dir);
   write_file_durably((f.dir / "case.toml").string(), case_file_text(c), "case");
   if (c.output_interval > 0.0) render::write_paraview_script(c.run_dir, paraview_scene(c));
+  if (live) {
+    write_live_page(c.run_dir);
+  } else {
+    fs::remove(f.dir / kLivePageFile);
+    fs::remove(f.dir / render::kLiveStateFile);
+  }
 }
 
 // Where the results are and the command to type next.
 void say_next_steps(const RunFiles& f, const std::vector<std::string>& movies, std::ostream& out) {
   const std::string dir = f.dir.string();
   std::vector<std::pair<std::string, std::string>> rows{
-      {"bubblebed analyze " + dir, "figures against the experiment, plots, report.html"}};
+      {"bubblebed analyze " + dir, "figures, plots, report.html"}};
   if (fs::exists(f.dir / render::kParaViewScriptFile))
     rows.push_back({"paraview --script=" + (f.dir / render::kParaViewScriptFile).string(),
                     "the series in ParaView"});
@@ -238,7 +248,7 @@ void say_next_steps(const RunFiles& f, const std::vector<std::string>& movies, s
 
 // The time loop with its observers, to end_time or a stop.
 ExitCode run_loop(const Case& c, const RunFiles& f, const ModuleParameters& m, bool restart,
-                  Particles start, std::ostream& out, std::ostream& err) {
+                  bool live, Particles start, std::ostream& out, std::ostream& err) {
   Simulation sim(m, std::move(start));
   if (restart) {
     sim.load(f.checkpoint);
@@ -251,7 +261,10 @@ ExitCode run_loop(const Case& c, const RunFiles& f, const ModuleParameters& m, b
   if (c.bubble_interval > 0.0)
     bubbles.emplace((f.dir / "bubbles.csv").string(), sim, c.bubble_porosity,
                     steps_per_interval(c.bubble_interval, c.cfd_dt), restart);
-  OutputObserver output(c, sim, restart);
+  OutputObserver output(c, sim, restart, live);
+  if (live)
+    out << "run: watch it live: open file://" << fs::absolute(f.dir / kLivePageFile).string()
+        << " in a browser\n";
   if (!restart) output.after_step(sim);  // the state at t = 0
   fs::remove(f.dir / kStoppedFile);      // the run goes on: no longer stopped
   PeriodicCheckpoint checkpoints(f.checkpoint,
@@ -273,6 +286,7 @@ ExitCode run_loop(const Case& c, const RunFiles& f, const ModuleParameters& m, b
       report_output(*stats, r.wall_s, out);
       movies = stats->movies;
     }
+    output.end_live(live_ending(r, sim.time()));
   } catch (const FileWriteError& e) {
     if (code != ExitCode::ok) return code;  // said already
     err << "error: " << e.what() << "; the run's checkpoint " << f.checkpoint << " is complete\n";
@@ -290,9 +304,12 @@ ExitCode run_loop(const Case& c, const RunFiles& f, const ModuleParameters& m, b
 
 }  // namespace
 
-ExitCode run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& err) {
+ExitCode run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& err,
+                     bool live) {
   const RunFiles f(c);
   if (const std::string problem = missing_movie_tool(c); !problem.empty()) throw BadInput(problem);
+  if (live)
+    if (const std::string why = live_refusal(c); !why.empty()) throw BadInput(why);
   const bool new_dir = !fs::exists(f.dir);
   const RunLock lock(c.run_dir);
   if (!lock.held())
@@ -308,12 +325,12 @@ ExitCode run_command(const Case& c, RunStart start, std::ostream& out, std::ostr
     m.emplace(module_parameters(c));
     report_start(c, *m, out);
     particles = initial_particles(c, *m, restart, f.checkpoint, out, err);  // packs if need be
-    prepare_run_dir(c, f, start);
+    prepare_run_dir(c, f, start, live);
   } catch (...) {
     if (new_dir) fs::remove_all(f.dir);
     throw;
   }
-  return run_loop(c, f, *m, restart, std::move(particles), out, err);
+  return run_loop(c, f, *m, restart, live, std::move(particles), out, err);
 }
 
 CLI::App* RunCommand::add_to(CLI::App& app, Case& c) {
@@ -336,6 +353,7 @@ CLI::App* RunCommand::add_to(CLI::App& app, Case& c) {
       "  open_in_paraview.py    opens the series: paraview --script=open_in_paraview.py\n"
       "  frames/SCENE_N.png     the frames of frame_scenes, every frame_interval\n"
       "  SCENE.mp4, .gif, .ogv  the movies of movie_formats\n"
+      "  live.html, live_state.js  the live view (--live), refreshed at every frame\n"
       "  stopped.txt            why a guard stopped the run (only then)\n"
       "  .bubblebed.lock        held while the run runs\n"
       "Then: bubblebed analyze RUN_DIR (analysis.md, plots, report.html).");
@@ -347,6 +365,11 @@ CLI::App* RunCommand::add_to(CLI::App& app, Case& c) {
                 "with --restart: let any key differ from the run's case; each difference is "
                 "listed and takes effect (the run becomes another run from that time on)");
   run->add_flag("--overwrite", overwrite_, "replace a run already in run_dir");
+  run->add_flag("--live", live_,
+                "write live.html into run_dir: open it in a browser (from disk, no server) to "
+                "watch the newest frame beside the bed height and the pressure at probe_height "
+                "as the run goes on; it looks for a new frame every 2 s and says when the run "
+                "has ended. Needs frames (frame_interval > 0)");
   run->add_flag("--resume", resume_,
                 "continue the run in run_dir from its checkpoint if there is one (a run that a "
                 "guard stopped is not run again: its message is said, exit 3), else start it "
@@ -364,7 +387,7 @@ ExitCode RunCommand::run(const Case& c, std::ostream& out, std::ostream& err) {
                          : restart_        ? RunStart::Restart
                          : overwrite_      ? RunStart::Overwrite
                                            : RunStart::Fresh;
-  return run_command(c, start, out, err);
+  return run_command(c, start, out, err, live_);
 }
 
 }  // namespace bubblebed

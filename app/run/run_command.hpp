@@ -23,9 +23,11 @@ constexpr const char* kStoppedFile = "stopped.txt";
 
 // Runs c to c.end_time in c.run_dir (case.toml, diagnostics.csv,
 // checkpoint.bbck, summary.txt, and the series, frames and movies the case
-// asks for). Returns ok, bad_input, failed (a stability guard stopped the
-// run), output_failed or interrupted (state saved).
-ExitCode run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& err);
+// asks for; with `live`, live.html and live_state.js). Returns ok,
+// bad_input (live with no frames among the reasons), failed (a stability
+// guard stopped the run), output_failed or interrupted (state saved).
+ExitCode run_command(const Case& c, RunStart start, std::ostream& out, std::ostream& err,
+                     bool live = false);
 
 class RunCommand : public Command {
  public:
@@ -33,7 +35,8 @@ class RunCommand : public Command {
   ExitCode run(const Case& c, std::ostream& out, std::ostream& err) override;
 
  private:
-  bool restart_ = false, accept_changes_ = false, overwrite_ = false, resume_ = false;
+  bool restart_ = false, accept_changes_ = false, overwrite_ = false, resume_ = false,
+       live_ = false;
 };
 
 }  // namespace bubblebed

@@ -7,11 +7,22 @@
 
 namespace bubblebed {
 
-OutputObserver::OutputObserver(const Case& c, const Simulation& sim, bool restart)
+OutputObserver::OutputObserver(const Case& c, const Simulation& sim, bool restart, bool live)
     : options_(output_options(c)), plan_(output_plan(c)) {
+  if (live) live_ = std::make_unique<render::LiveState>(live_setup(c));
   if (plan_.series_every > 0 || plan_.frame_every > 0)
     output_ = std::make_unique<render::RunOutput>(c.run_dir, options_, c.domain_width,
-                                                  c.domain_height, restart, sim.time());
+                                                  c.domain_height, restart, sim.time(),
+                                                  live_.get());
+}
+
+OutputObserver::~OutputObserver() {
+  if (!live_ || live_ended_) return;
+  try {
+    output_.reset();  // its thread has stopped telling the live state
+    end_live({render::LiveEnd::failed, "The run stopped with an error: see what it printed."});
+  } catch (...) {
+  }
 }
 
 void OutputObserver::after_step(const Simulation& sim) {
@@ -24,6 +35,12 @@ void OutputObserver::after_step(const Simulation& sim) {
 std::unique_ptr<render::OutputStats> OutputObserver::finish() {
   if (!output_) return nullptr;
   return std::make_unique<render::OutputStats>(output_->finish());
+}
+
+void OutputObserver::end_live(const LiveEnding& ending) {
+  if (!live_) return;
+  live_ended_ = true;
+  live_->ended(ending.end, ending.message);
 }
 
 ProgressObserver::ProgressObserver(const Case& c, long end, std::ostream& err)

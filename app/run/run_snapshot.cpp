@@ -157,6 +157,7 @@ render::Snapshot take_snapshot(const Simulation& s, const render::OutputOptions&
   snap.series = series;
   snap.frame = frame;
   snap.frame_index = frame_index;
+  snap.time = s.time();
   const FrameNeeds need = frame ? frame_needs(o) : FrameNeeds{};
   const render::OutputSelection* fields = series ? &o.fields : nullptr;
   snap.particles = copy_particles(s, fields, need);

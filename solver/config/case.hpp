@@ -60,6 +60,9 @@ struct Case {
   double gas_density = 1.28;       // kg/m3
   double gas_viscosity = 1.7e-5;   // Pa s
   double inlet_velocity = 0.9;     // m/s, superficial [choice: the experiment's]
+  std::string inlet_profile = "uniform";  // uniform (the paper's) or jet
+  double jet_width = 0.0;          // m, the jet's slot, centred (inlet_profile = "jet")
+  double jet_velocity = 0.0;       // m/s, superficial, in the slot (inlet_profile = "jet")
   double inlet_ramp_time = 0.0;    // s, inlet raised linearly from 0 to U over it; 0 = switched on at t = 0 (the paper's)
   int grid_nx = 20;                // cells across, dx = W / nx [choice: about 3 d_p]
   int grid_ny = 108;               // cells up, dy = H / ny

@@ -11,6 +11,7 @@
 #include "solver/coupling/kernel_precision.hpp"
 #include "solver/coupling/kernel_wall_correction.hpp"
 #include "solver/gas/convection_scheme.hpp"
+#include "solver/gas/inlet_schedule.hpp"
 #include "solver/util/number_text.hpp"
 
 namespace bubblebed {
@@ -139,6 +140,16 @@ const std::vector<CaseKey> kKeys = {
      "time over which the inlet is raised linearly from 0 to inlet_velocity",
      "0 = switched on at t = 0 (the paper's); a gentler start from the packed bed keeps the "
      "start-up slug off the lid",
+     -1},
+    {"inlet_profile", &Case::inlet_profile, gas, "", one_of<kInletProfiles>(), keeps, fixed, hidden,
+     "the inlet across the distributor",
+     "uniform (the paper's porous plate), or jet: jet_velocity over a central slot of "
+     "jet_width, inlet_velocity beside it",
+     -1},
+    {"jet_width", &Case::jet_width, gas, "m", non_negative(), keeps, fixed, hidden,
+     "width of the central slot of a jet inlet", "0 unless inlet_profile = \"jet\"", -1},
+    {"jet_velocity", &Case::jet_velocity, gas, "m/s", non_negative(), keeps, fixed, hidden,
+     "superficial velocity in the slot of a jet inlet", "0 unless inlet_profile = \"jet\"",
      -1},
     {"grid_nx", &Case::grid_nx, gas, "-", in_code(">= 3, dx >= d_p"), keeps, fixed, hidden,
      "gas cells across the bed", "20: dx = 4.5 mm, about 3 d_p [choice]", -1},

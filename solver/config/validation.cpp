@@ -168,6 +168,22 @@ void check_output(const Case& c) {
     out_of_range("frame_view_height", c.frame_view_height, "in [0, domain_height]");
 }
 
+// A jet has a slot inside the bed; the slot's keys are a jet's alone.
+void check_inlet(const Case& c) {
+  if (c.inlet_profile != "jet") {
+    if (c.jet_width != 0.0 || c.jet_velocity != 0.0)
+      out_of_range(c.jet_width != 0.0 ? "jet_width" : "jet_velocity",
+                   c.jet_width != 0.0 ? c.jet_width : c.jet_velocity,
+                   "0 unless inlet_profile = \"jet\"");
+    return;
+  }
+  if (!(c.jet_width > 0.0 && c.jet_width <= c.domain_width)) {
+    std::ostringstream range;
+    range << "in (0, domain_width = " << c.domain_width << "] for inlet_profile = \"jet\"";
+    out_of_range("jet_width", c.jet_width, range.str());
+  }
+}
+
 void check_contact_and_pack(const Case& c) {
   if (!(c.plate_gap >= c.particle_diameter) || !std::isfinite(c.plate_gap))
     out_of_range("plate_gap", c.plate_gap, ">= particle_diameter");
@@ -182,6 +198,7 @@ void check_contact_and_pack(const Case& c) {
 void Case::validate() const {
   for_each_case_key(*this, [](const CaseKey& k, const auto& v) { check_own_range(k, v); });
   check_contact_and_pack(*this);
+  check_inlet(*this);
   check_grid(*this);
   check_kernel(*this);
   check_run(*this);

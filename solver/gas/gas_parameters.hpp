@@ -61,7 +61,7 @@ struct GasParameters {
   // max_outer_iterations (then the step is reported not converged).
   double mass_tolerance = 1e-5;  // -
   int max_outer_iterations = 50;
-  // U_ref, m/s; 0: the inlet's U (inlet.velocity), else the largest wall
+  // U_ref, m/s; 0: the inlet's U (its mean over the width), else the largest wall
   // speed, else 1.
   double reference_velocity = 0.0;
   // Line-by-line sweeps of each momentum equation per outer iteration

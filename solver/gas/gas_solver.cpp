@@ -52,7 +52,7 @@ GasSolver::GasSolver(const Grid& grid, const GasParameters& params)
   check(is_wall(b.top.type) || b.top.type == BoundaryType::PressureOutlet,
         "the top must be a wall or the pressure outlet");
   closed_ = b.top.type != BoundaryType::PressureOutlet;
-  check(!(closed_ && b.bottom.type == BoundaryType::VelocityInlet && params.inlet.velocity != 0.0),
+  check(!(closed_ && b.bottom.type == BoundaryType::VelocityInlet && params.inlet.peak() != 0.0),
         "an inlet with flow needs the pressure outlet at the top");
 
   const Grid& g = grid_;
@@ -86,7 +86,7 @@ GasSolver::GasSolver(const Grid& grid, const GasParameters& params)
 
   double u_ref = params.reference_velocity;
   if (!(u_ref > 0.0) && b.bottom.type == BoundaryType::VelocityInlet)
-    u_ref = std::fabs(params.inlet.velocity);
+    u_ref = std::fabs(params.inlet.mean(g.width));
   if (!(u_ref > 0.0))
     for (const BoundaryCondition* s : {&b.left, &b.right, &b.bottom, &b.top})
       if (s->type == BoundaryType::MovingWall) u_ref = std::max(u_ref, std::fabs(s->velocity));
@@ -99,11 +99,13 @@ GasSolver::GasSolver(const Grid& grid, const GasParameters& params)
 void GasSolver::set_inlet(const InletSchedule& inlet) {
   check(params_.boundaries.bottom.type == BoundaryType::VelocityInlet,
         "set_inlet: the bottom is a wall");
-  check(std::isfinite(inlet.velocity) && std::isfinite(inlet.ramp_time),
+  check(std::isfinite(inlet.velocity) && std::isfinite(inlet.ramp_time) &&
+            std::isfinite(inlet.jet_width) && std::isfinite(inlet.jet_velocity),
         "set_inlet: not a number");
   params_.inlet = inlet;
-  if (!(params_.reference_velocity > 0.0) && inlet.velocity != 0.0)
-    reference_mass_flow_ = params_.density * std::fabs(inlet.velocity) * grid_.width;
+  const double mean = inlet.mean(grid_.width);
+  if (!(params_.reference_velocity > 0.0) && mean != 0.0)
+    reference_mass_flow_ = params_.density * std::fabs(mean) * grid_.width;
 }
 
 void GasSolver::set_velocity(const XFaceField& u, const YFaceField& v) {
@@ -255,9 +257,11 @@ void GasSolver::begin_step(const GasStepInput& in) {
   // boundary-face velocities: no flow through the walls; eps v = U at the inlet
   for (int j = 0; j < ny; ++j) u_(0, j) = u_(nx, j) = 0.0;
   const bool inlet = params_.boundaries.bottom.type == BoundaryType::VelocityInlet;
-  const double superficial = inlet ? params_.inlet.at(in.time_end) : 0.0;
   for (int i = 0; i < nx; ++i) {
-    v_(i, 0) = inlet ? superficial / in.eps_new(i, 0) : 0.0;
+    const double superficial =
+        inlet ? params_.inlet.over_face(in.time_end, i * grid_.dx, (i + 1) * grid_.dx, grid_.width)
+              : 0.0;
+    v_(i, 0) = superficial / in.eps_new(i, 0);
     if (closed_) v_(i, ny) = 0.0;
   }
 }

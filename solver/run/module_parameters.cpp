@@ -29,7 +29,9 @@ GasParameters gas_parameters(const Case& c) {
   g.viscosity = c.gas_viscosity;
   g.gravity = c.gravity;
   g.boundaries.bottom = {BoundaryType::VelocityInlet, 0.0};
-  g.inlet = {c.inlet_velocity, c.inlet_ramp_time};
+  g.inlet = {c.inlet_velocity, c.inlet_ramp_time,
+             from_name(kInletProfiles, "inlet_profile", c.inlet_profile), c.jet_width,
+             c.jet_velocity};
   g.convection = from_name(kConvectionSchemes, "gas_convection", c.gas_convection);
   g.mass_tolerance = c.gas_mass_tolerance;
   g.max_outer_iterations = c.gas_max_outer_iterations;

@@ -13,7 +13,9 @@ namespace bubblebed {
 RunAdvice advise(const ModuleParameters& m) {
   const Derived& d = m.derived;
   RunAdvice a;
-  const double dp = m.bed.particle_diameter, U = std::fabs(m.gas.inlet.velocity);
+  // the collisions and the start-up slug scale with the bed's mean U (a
+  // jet's slot lifts few particles); the gas's CFL number with its peak
+  const double dp = m.bed.particle_diameter, U = std::fabs(m.gas.inlet.mean(m.bed.width));
   a.contact_time = std::min(d.contact_time_pair, d.contact_time_wall);
   a.dem_substep = d.dem_substep;
   a.impact_speed = kImpactSpeedPerU * U;
@@ -27,7 +29,7 @@ RunAdvice advise(const ModuleParameters& m) {
   const double dx = m.bed.width / m.bed.grid_nx, dy = m.bed.height / m.bed.grid_ny;
   a.cell_x = dx / dp;
   a.cell_y = dy / dp;
-  a.gas_speed = U / m.coupling.porosity_min;
+  a.gas_speed = std::fabs(m.gas.inlet.peak()) / m.coupling.porosity_min;
   a.cfl = a.gas_speed * m.cfd_dt / std::min(dx, dy);
   // the overlap goes as 1/sqrt(k) at a fixed e, t_c too
   const double ratio = a.pair_overlap / (0.5 * kMaxOverlapFraction);

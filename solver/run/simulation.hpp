@@ -73,7 +73,8 @@ class Simulation {
   const GasStepReport& gas_report() const { return gas_report_; }
   const StepTimes& step_times() const { return times_; }
 
-  // Change the inlet's U from the next step on [m/s] (its ramp kept).
+  // Change the inlet's U from the next step on [m/s] (its ramp kept; a
+  // jet's background, its slot kept).
   void set_inlet_velocity(double velocity) {
     InletSchedule inlet = gas_.parameters().inlet;
     inlet.velocity = velocity;

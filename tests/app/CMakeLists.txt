@@ -15,3 +15,15 @@ gtest_discover_tests(bubblebed_app_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 RESOURCE_LOCK bubblebed_app_tests)
+
+# The live page of a run (`bubblebed run --live`) in headless Chromium over
+# the DevTools protocol (tests/app/live_page.py): it shows a frame and the
+# traces, follows the run to a newer frame without being reloaded, and says
+# when the run has ended. It shares the app tests' directory, so their lock.
+find_program(BUBBLEBED_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME LivePage.FollowsARunInHeadlessChromium
+         COMMAND ${BUBBLEBED_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/live_page.py
+                 --app $<TARGET_FILE:bubblebed>
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(LivePage.FollowsARunInHeadlessChromium PROPERTIES
+                     TIMEOUT 120 RESOURCE_LOCK bubblebed_app_tests)

@@ -84,7 +84,7 @@ TEST(Help, ACommandsHelpNamesTheProgramAndRunsHelpListsWhatARunWrites) {
   for (const char* file :
        {"case.toml", "diagnostics.csv", "bubbles.csv", "checkpoint.bbck", "summary.txt",
         "particles.pvd", "fields.pvd", "open_in_paraview.py", "frames/", ".mp4", ".gif",
-        "stopped.txt", ".bubblebed.lock", "bubblebed analyze RUN_DIR"})
+        "live.html", "--live", "stopped.txt", ".bubblebed.lock", "bubblebed analyze RUN_DIR"})
     EXPECT_NE(run.out.find(file), std::string::npos) << file;
   const Outcome nested = cli({"help", "study", "accuracy"});
   ASSERT_EQ(nested.code, 0);

@@ -48,6 +48,17 @@ TEST(NoStrayFiles, ABadValueWritesNothing) {
   EXPECT_TRUE(tree("stray").empty());
 }
 
+TEST(NoStrayFiles, LiveWithNoFramesIsRefusedWritingNothing) {
+  fs::remove_all("stray");
+  const Outcome o = small({"run", "--live", "--frame_interval", "0", "--run_dir", "stray/run"});
+  EXPECT_EQ(o.code, exit_status(ExitCode::bad_input));
+  EXPECT_NE(o.err.find("--live shows the run's frames, and frame_interval = 0 draws none: give "
+                       "--frame_interval"),
+            std::string::npos)
+      << o.err;
+  EXPECT_TRUE(tree("stray").empty());
+}
+
 TEST(NoStrayFiles, ARunWhoseBedDoesNotSettleLeavesNoRunDirectoryNorPackFile) {
   fs::remove_all("stray");
   const Outcome o = small({"run", "--pack_min_time", "0", "--pack_max_time", "0.002",

@@ -88,7 +88,10 @@ TEST(RunReport, OpensInHeadlessChromiumWithEveryPictureAndVideo) {
             std::string::npos);
   EXPECT_EQ(html.find(fs::absolute("report_run").string()), std::string::npos);
   const int media = count_of(html, "<img ") + count_of(html, "<video ");
-  EXPECT_EQ(media, 14);  // 4 plots, 8 frames, the gif and the mp4
+  // 3 plots (no pressure spectrum: a 0.1 s run has none, and the
+  // experiment's spectrum is not drawn for a bed other than the
+  // experiment's), 8 frames, the gif and the mp4
+  EXPECT_EQ(media, 13);
   EXPECT_EQ(count_of(html, "<video src=\"combined.mp4\""), 1);
 
   std::string log;

@@ -342,3 +342,44 @@ TEST(RunCommand, OverwriteLeavesNothingOfTheRunItReplaces) {
   EXPECT_EQ(render.code, exit_status(ExitCode::bad_input)) << render.err;
   EXPECT_NE(render.err.find("no saved series in small_run/run"), std::string::npos) << render.err;
 }
+
+// --live: live.html and a state that names the last frame and says the run
+// finished; a restart without --live removes them (they would show a run
+// that has ended), an overwrite too.
+TEST(RunCommand, LiveWritesThePageAndItsStateARestartWithoutItRemovesThem) {
+  fs::remove_all("small_run");
+  const std::vector<std::string> frames = {"--output_interval", "0", "--frame_interval", "0.002",
+                                           "--frame_width", "64", "--frame_height", "64",
+                                           "--movie_fps", "0"};
+  std::vector<std::string> args = {"run", "--live", "--end_time", "0.004"};
+  args.insert(args.end(), frames.begin(), frames.end());
+  const Outcome live = bubblebed_cli(args);
+  ASSERT_EQ(live.code, 0) << live.err;
+  EXPECT_NE(live.out.find("run: watch it live: open file://" +
+                          fs::absolute("small_run/run/live.html").string() + " in a browser\n"),
+            std::string::npos)
+      << live.out;
+  EXPECT_NE(file_text("small_run/run/live.html").find("live_state.js?poll="), std::string::npos);
+  const std::string state = file_text("small_run/run/live_state.js");
+  EXPECT_NE(state.find("\"state\": \"finished\", \"message\": \"The run has finished at t = 0.004 s.\""),
+            std::string::npos)
+      << state;
+  EXPECT_NE(state.find("\"frames\": [\"frames/combined_000002.png\"]"), std::string::npos) << state;
+  EXPECT_NE(state.find("\"column\": \"pressure_45mm_Pa\""), std::string::npos) << state;
+
+  args = {"run", "--restart", "--end_time", "0.006"};
+  args.insert(args.end(), frames.begin(), frames.end());
+  ASSERT_EQ(bubblebed_cli(args).code, 0);
+  EXPECT_FALSE(fs::exists("small_run/run/live.html"));
+  EXPECT_FALSE(fs::exists("small_run/run/live_state.js"));
+
+  args = {"run", "--restart", "--live", "--end_time", "0.008"};
+  args.insert(args.end(), frames.begin(), frames.end());
+  ASSERT_EQ(bubblebed_cli(args).code, 0);
+  EXPECT_NE(file_text("small_run/run/live_state.js").find("\"points\": [0,"), std::string::npos)
+      << "a restart's traces start at the run's start";
+  args = {"run", "--overwrite", "--end_time", "0.002", "--frame_interval", "0"};
+  ASSERT_EQ(bubblebed_cli(args).code, 0);
+  EXPECT_FALSE(fs::exists("small_run/run/live.html"));
+  EXPECT_FALSE(fs::exists("small_run/run/live_state.js"));
+}

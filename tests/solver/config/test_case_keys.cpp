@@ -6,6 +6,8 @@
 // case file holds every key under its own section.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cstring>
 #include <set>
 #include <sstream>
@@ -88,6 +90,14 @@ bool perturb(Case& c, const CaseKey& k) {
   return moved;
 }
 
+// The keys that come in a set take their partners along: a jet's slot and
+// velocity with inlet_profile = "jet", and a jet with a slot.
+void add_partners(Case& c) {
+  if (c.jet_width != 0.0 || c.jet_velocity != 0.0) c.inlet_profile = "jet";
+  if (c.inlet_profile == "jet" && c.jet_width == 0.0) c.jet_width = 0.25 * c.domain_width;
+  c.jet_width = std::min(c.jet_width, c.domain_width);
+}
+
 }  // namespace
 
 TEST(CaseKeys, EveryKeyHasEveryFact) {
@@ -140,6 +150,7 @@ TEST(CaseKeys, AKeyThatKeepsThePackingPacksTheSameBed) {
     if (k.packing != Packing::keeps) continue;
     Case c = small_bed();
     if (!perturb(c, k)) continue;
+    add_partners(c);
     ASSERT_NO_THROW(c.validate()) << k.name << " moved to an invalid value";
     EXPECT_TRUE(same_particles(packed(c), base)) << k.name;
     ++checked;
@@ -201,6 +212,35 @@ TEST(CaseKeys, ValidateRefusesAValueOutsideEachTableRange) {
     ++checked;
   }
   EXPECT_GT(checked, 30);
+}
+
+// A jet's slot lies inside the bed, and its keys are a jet's alone: each
+// refusal names the key.
+TEST(CaseKeys, AJetsSlotIsInsideTheBedAndItsKeysAJetsAlone) {
+  const auto refused_key = [](const Case& c) {
+    try {
+      c.validate();
+    } catch (const CaseError& e) {
+      return std::string(e.what()).substr(0, std::string(e.what()).find(" ="));
+    }
+    return std::string();
+  };
+  Case jet;
+  jet.inlet_profile = "jet";
+  jet.jet_width = 0.5 * jet.domain_width;
+  jet.jet_velocity = 5.0;
+  EXPECT_EQ(refused_key(jet), "");
+  Case wide = jet;
+  wide.jet_width = 1.5 * jet.domain_width;
+  EXPECT_EQ(refused_key(wide), "jet_width");
+  Case no_slot = jet;
+  no_slot.jet_width = 0.0;
+  EXPECT_EQ(refused_key(no_slot), "jet_width");
+  Case uniform = jet;
+  uniform.inlet_profile = "uniform";
+  EXPECT_EQ(refused_key(uniform), "jet_width");
+  uniform.jet_width = 0.0;
+  EXPECT_EQ(refused_key(uniform), "jet_velocity");
 }
 
 TEST(CaseKeys, TheCaseFileHoldsEveryKeyUnderItsSection) {
