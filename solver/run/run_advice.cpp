@@ -14,7 +14,9 @@ RunAdvice advise(const ModuleParameters& m) {
   const Derived& d = m.derived;
   RunAdvice a;
   // the collisions and the start-up slug scale with the bed's mean U (a
-  // jet's slot lifts few particles); the gas's CFL number with its peak
+  // jet's slot lifts few particles: cases/spout.toml, 5 m/s in its slot and
+  // 1.02 m/s on average, overlapped by 3.9% of d_p at most over 2 s, the
+  // advice at its mean U 7.0%); the gas's CFL number with its peak
   const double dp = m.bed.particle_diameter, U = std::fabs(m.gas.inlet.mean(m.bed.width));
   a.contact_time = std::min(d.contact_time_pair, d.contact_time_wall);
   a.dem_substep = d.dem_substep;

@@ -31,12 +31,15 @@ TEST(CsvTail, ReadsTheWholeRowsAddedSinceTheLastReadByName) {
   EXPECT_EQ(tail.read(columns), 0u);  // no file yet
   append(path, "a,b,c\n1,2,3\n4,5,");  // the second row half written
   EXPECT_EQ(tail.read(columns), 1u);
-  append(path, "6\n7,8\n9,x,10\n");    // its end, a row cut short, a field not a number
-  EXPECT_EQ(tail.read(columns), 2u);
+  // its end, a row cut short, a field not a number (unread, then read)
+  append(path, "6\n7,8\n9,x,10\n11,12,y\n");
+  EXPECT_EQ(tail.read(columns), 3u);
   EXPECT_EQ(tail.read(columns), 0u);
   ASSERT_EQ(columns.size(), 2u);
-  EXPECT_EQ(columns[0], (std::vector<double>{3, 6, 10}));  // c
-  EXPECT_EQ(columns[1], (std::vector<double>{1, 4, 9}));   // a
+  ASSERT_EQ(columns[0].size(), 4u);
+  EXPECT_EQ(columns[0][2], 10);                             // c
+  EXPECT_TRUE(std::isnan(columns[0][3])) << "a field of c not a number reads as NaN";
+  EXPECT_EQ(columns[1], (std::vector<double>{1, 4, 9, 11}));  // a
 }
 
 TEST(CsvTail, AMissingColumnNamesTheFileAndTheColumn) {
