@@ -43,6 +43,7 @@ add_library(bubblebed_solver STATIC
   run/run_driver.cpp
   run/stop_request.cpp
   run/simulation.cpp
+  run/thread_governor.cpp
   util/durable_file.cpp
   run/state_snapshot.cpp
 )

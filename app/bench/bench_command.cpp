@@ -6,15 +6,20 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <numeric>
 #include <vector>
 
+#include "app/bench/bench_pair.hpp"
 #include "app/case/case_options.hpp"
+#include "app/command/positive_option.hpp"
 #include "app/run/pack_command.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/util/stopwatch.hpp"
 
 namespace bubblebed {
+
+namespace fs = std::filesystem;
 
 ExitCode bench_dem(const Case& c, long steps, int repeats, std::ostream& out, std::ostream& err) {
   const ModuleParameters m = module_parameters(c);
@@ -65,20 +70,27 @@ ExitCode bench_dem(const Case& c, long steps, int repeats, std::ostream& out, st
 }
 
 CLI::App* BenchCommand::add_to(CLI::App& app, Case& c) {
-  CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print figures: dem");
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks that print figures: dem, pair");
   bench->require_subcommand(1);
   bench->fallthrough();
   CLI::App* dem = add_case_command(*bench, "dem", "ns per particle-step of the settled bed", c);
   dem->add_option("--steps", steps_, "DEM steps per timed run")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   dem->add_option("--repeats", repeats_, "timed runs per thread count")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
+  pair_ = add_case_command(*bench, "pair",
+                           "a run alone, then two side by side: the ratio of their wall times", c);
+  pair_->add_option("--seconds", seconds_, "simulated time of each run [s]")
+      ->capture_default_str()
+      ->check(kPositive);
   return bench;
 }
 
 ExitCode BenchCommand::run(const Case& c, std::ostream& out, std::ostream& err) {
+  if (pair_->parsed())
+    return bench_pair(c, seconds_, fs::read_symlink("/proc/self/exe").string(), out, err);
   return bench_dem(c, steps_, repeats_, out, err);
 }
 

@@ -1,4 +1,6 @@
-// `bubblebed bench dem`: ns per particle-step of the settled bed.
+// `bubblebed bench dem`: ns per particle-step of the settled bed;
+// `bubblebed bench pair`: two runs side by side against one alone
+// (bench_pair.hpp).
 #pragma once
 
 #include <ostream>
@@ -19,6 +21,8 @@ class BenchCommand : public Command {
  private:
   long steps_ = 2000;
   int repeats_ = 5;
+  CLI::App* pair_ = nullptr;
+  double seconds_ = 0.3;
 };
 
 }  // namespace bubblebed

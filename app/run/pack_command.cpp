@@ -16,6 +16,7 @@
 #include "solver/measures/bed_height.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/packing.hpp"
+#include "solver/run/thread_governor.hpp"
 
 namespace bubblebed {
 
@@ -28,7 +29,9 @@ void pack_bed(const Case& c, const ModuleParameters& m, std::ostream& out, std::
   double last_t = 0.0, last_ke = 0.0;
   out << "pack: inserted " << p.size() << " particles (seed " << c.pack_seed
       << "); settling until KE/particle < " << c.pack_ke_threshold << " J\n";
+  ThreadGovernor governor(governed_threads(c.threads));  // as a run's
   const SettleResult res = settle(m.packing, dem, p, [&](const SettleProgress& s) {
+    governor.poll();
     if (!progress.due()) return;
     // ETA from the recent exponential decay rate of the kinetic energy.
     const double rate = (last_ke > 0.0 && s.kinetic_per_particle < last_ke)

@@ -27,6 +27,7 @@
 #include "solver/run/run_driver.hpp"
 #include "solver/run/simulation.hpp"
 #include "solver/run/stop_request.hpp"
+#include "solver/run/thread_governor.hpp"
 #include "solver/util/durable_file.hpp"
 
 namespace bubblebed {
@@ -272,13 +273,18 @@ ExitCode run_loop(const Case& c, const RunFiles& f, const ModuleParameters& m, b
   ProgressObserver progress(c, end, err);
   const SignalStop stop;
   const double resident_start_mib = resident_mib();
+  // the threads the other processes leave cores free for (threads = 0)
+  ThreadGovernor governor(governed_threads(c.threads));
   // the census before the checkpoint of the same step: a checkpoint never
   // precedes rows of its own time
   std::vector<RunObserver*> observers{&diag, &output};
   if (bubbles) observers.push_back(&*bubbles);
-  observers.insert(observers.end(), {&checkpoints, &progress});
+  observers.insert(observers.end(), {&checkpoints, &progress, &governor});
   const RunResult r = run_until(sim, end, observers, &stop);
   progress.end();
+  if (governor.changes() > 0)
+    out << "run: other processes used the cores; the solver's threads followed the free ones "
+        << governor.changes() << " times, ending at " << governor.threads() << "\n";
   const ExitCode code = report_end(c, r, sim, f.checkpoint, err);
   std::vector<std::string> movies;
   try {

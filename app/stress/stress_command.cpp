@@ -14,6 +14,7 @@
 
 #include "analysis/text_format.hpp"
 #include "app/case/case_options.hpp"
+#include "app/command/positive_option.hpp"
 #include "app/jobs/child_runs.hpp"
 #include "app/jobs/run_outcome.hpp"
 #include "app/run/pack_command.hpp"
@@ -101,13 +102,13 @@ CLI::App* StressCommand::add_to(CLI::App& app, Case& c) {
   s->add_option("--schemes", o.schemes, "decoupled, coupled, or both")->capture_default_str();
   s->add_option("--duration", o.duration_s, "simulated time of each run [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   s->add_option("--jobs", o.jobs, "runs at a time, one thread each [-]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   s->add_option("--wall_limit", o.wall_limit_s, "wall time per run past which it is a hang [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   return s;
 }
 

@@ -10,8 +10,8 @@ namespace bubblebed {
 // that only the gas step changes; dem_dt at the paper's cfd_dt; the grids
 // (each from the state's particles with the gas at rest: a checkpoint's gas
 // is on its own grid); the kernel-sum interval; the SIMPLER tolerance; the
-// convection scheme; the chaos floor; the presets.
-const Named<StudyRow> kStudyRows[26] = {
+// convection scheme; the step order; the chaos floor; the presets.
+const Named<StudyRow> kStudyRows[28] = {
     {"reference", {"cfd_dt", "--cfd_dt 2.5e-5 --dem_dt 1.25e-5 --kernel_precision double", "reference", 2.5e-5, false, false}},
     {"cfd_dt_5e-5", {"cfd_dt", "--dem_dt 1.25e-5", "reference", 5e-5, false, false}},
     {"cfd_dt_1e-4", {"cfd_dt", "--cfd_dt 1e-4 --dem_dt 1.25e-5", "reference", 1e-4, false, false}},
@@ -33,10 +33,12 @@ const Named<StudyRow> kStudyRows[26] = {
     {"tolerance_1e-3", {"gas_mass_tolerance", "--gas_mass_tolerance 1e-3", "tolerance_1e-6", 1e-3, false, false}},
     {"van_leer", {"gas_convection", "--gas_convection van_leer", "default", 0.0, false, false}},
     {"kernel_double", {"kernel_precision", "--kernel_precision double", "default", 0.0, false, false}},
+    {"overlapped", {"step_order", "--step_order overlapped", "default", 0.0, false, false}},
     {"perturbed", {"chaos floor", "", "default", 0.0, false, true}},
     {"cfd_dt_1e-4_dem_2e-5", {"combined", "--cfd_dt 1e-4", "reference", 0.0, false, false}},
     {"cfd_dt_2e-4_dem_2e-5", {"combined", "--cfd_dt 2e-4", "reference", 0.0, false, false}},
     {"fast", {"preset", "--cfd_dt 2e-4 --local_porosity_interval 2", "reference", 0.0, false, false}},
+    {"fast_overlapped", {"preset", "--cfd_dt 2e-4 --local_porosity_interval 2 --step_order overlapped", "reference", 0.0, false, false}},
     {"fastest", {"preset", "--cfd_dt 2e-4 --local_porosity_interval 2 --gas_mass_tolerance 1e-3", "reference", 0.0, false, false}},
 };
 

@@ -21,7 +21,7 @@ struct StudyRow {
   bool perturbed;          // one particle moved by 1e-9 d_p: the chaos floor
 };
 
-extern const Named<StudyRow> kStudyRows[26];
+extern const Named<StudyRow> kStudyRows[28];
 
 // The rows called in a comma-separated list ("all": every row); throws
 // UnknownNameError naming `option` and listing the rows.

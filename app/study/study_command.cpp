@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/case/case_options.hpp"
+#include "app/command/positive_option.hpp"
 #include "app/study/accuracy_ladder.hpp"
 #include "app/study/accuracy_study.hpp"
 #include "app/study/fluidization_study.hpp"
@@ -18,7 +19,7 @@ void add_accuracy_options(CLI::App& s, AccuracyStudyOptions& o) {
   s.add_option("--spin_up", o.spin_up_s,
                "simulated time from the packed bed to the made start state [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   s.add_option("--horizons", o.horizons,
                "comma-separated times after the start state at which the short-horizon errors "
                "are measured [s]")
@@ -57,7 +58,7 @@ CLI::App* StudyCommand::add_to(CLI::App& app, Case& c) {
   CLI::App* accuracy = add_case_command(
       *study, "accuracy",
       "run time against error: the ladder of settings (cfd_dt, dem_dt, grid, kernel-sum "
-      "interval, SIMPLER tolerance, convection, presets) from one state over short horizons, "
+      "interval, SIMPLER tolerance, convection, step order, presets) from one state over short horizons, "
       "and optionally long runs against a reference's seed scatter; tables, CSV and Pareto plots "
       "in --study_dir",
       c);

@@ -13,6 +13,7 @@
 
 #include "analysis/text_format.hpp"
 #include "app/case/case_options.hpp"
+#include "app/command/positive_option.hpp"
 #include "app/jobs/child_runs.hpp"
 #include "app/jobs/run_outcome.hpp"
 #include "app/run/pack_command.hpp"
@@ -312,13 +313,13 @@ CLI::App* SweepCommand::add_to(CLI::App& app, Case& c) {
                 "are every combination; or the case file's [sweep] table (sweep = [...])");
   s->add_option("--jobs", o.jobs, "runs at a time (threads split between them) [-]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   s->add_option("--engine", o.engine, "where the runs go: " + names_of(kSweepEngines))
       ->capture_default_str();
   s->add_option("--wall_limit", o.wall_limit_s,
                 "local engine: wall time per run past which it is killed (a hang) [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(kPositive);
   return s;
 }
 

@@ -55,6 +55,7 @@ struct Case {
   double cfd_dt = 5e-5;           // s, gas step dt_g
   double dem_dt = 2e-5;           // s, largest DEM step dt_p; substep = cfd_dt / ceil(cfd_dt / dem_dt)
   double neighbour_skin = 0.25;   // d_p, Verlet skin
+  std::string step_order = "sequential";  // sequential (the paper's) or overlapped (the gas beside the DEM) [choice]
 
   // [gas]
   double gas_density = 1.28;       // kg/m3
@@ -84,7 +85,7 @@ struct Case {
   std::string run_dir = "out/run";     // output directory
   double diagnostics_interval = 1e-3;  // s, rows of diagnostics.csv
   double checkpoint_interval = 0.5;    // s, periodic checkpoints
-  int threads = 0;                     // OpenMP threads, 0 = all available
+  int threads = 0;                     // OpenMP threads, 0 = the cores other processes leave free
 
   // [measures]: the probe line, the bubbles.
   double probe_height = 0.045;         // m, the measuring line above the distributor

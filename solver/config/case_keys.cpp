@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "solver/config/step_order.hpp"
 #include "solver/coupling/interaction_schemes.hpp"
 #include "solver/coupling/kernel_precision.hpp"
 #include "solver/coupling/kernel_wall_correction.hpp"
@@ -126,6 +127,12 @@ const std::vector<CaseKey> kKeys = {
      -1},
     {"neighbour_skin", &Case::neighbour_skin, steps, "d_p", positive(), numerics, fixed, hidden,
      "Verlet list skin", "", -1},
+    {"step_order", &Case::step_order, steps, "", one_of<kStepOrders>(), keeps, fixed, hidden,
+     "order of the DEM substeps and the gas step within a CFD step",
+     "sequential, the paper's: the gas after the DEM, with the moved particles; overlapped: the "
+     "gas beside the DEM on the other core, seeing the particles of the step's start (one CFD "
+     "step of lag) [choice: an option for speed]",
+     -1},
     // [gas]
     {"gas_density", &Case::gas_density, gas, "kg/m3", positive(), keeps, fixed, hidden,
      "gas density rho_g", "", -1},
@@ -198,7 +205,10 @@ const std::vector<CaseKey> kKeys = {
     {"checkpoint_interval", &Case::checkpoint_interval, run, "s", positive(), keeps, may_change,
      hidden, "simulated time between checkpoints", "", -1},
     {"threads", &Case::threads, run, "-", at_least(0), keeps, may_change, hidden, "OpenMP threads",
-     "0 = all cores; the results are the same for any count", -1},
+     "0 = all cores, fewer while other processes use some (a run's and a packing's, checked "
+     "every second; a count in OMP_NUM_THREADS is kept); the results are the same for any "
+     "count",
+     -1},
     // [measures]
     {"probe_height", &Case::probe_height, measures, "m", in_code("in (0, domain_height)"), keeps,
      fixed, hidden, "height of the measuring line (solids fraction, pressure)",

@@ -67,9 +67,10 @@ class InteractionScheme {
   void update_particle_forces(Particles& p, const GasSolver& gas, long step);
 
   // The part of the coming update_particle_forces(p, gas, step) that can
-  // run beside the gas step (the positions are final): true if the scheme
-  // has one due at `step`; then call local_porosity_work() from any threads
-  // before update_particle_forces().
+  // run beside the gas step, the kernel sum of the positions of p (copied:
+  // p may change after): true if the scheme has one due at `step`; then
+  // call local_porosity_work() from any threads before
+  // update_particle_forces().
   virtual bool prepare_local_porosity(const Particles& p, long step);
   virtual void local_porosity_work();
 

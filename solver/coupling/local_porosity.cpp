@@ -216,7 +216,7 @@ void LocalPorosity::finish(double* eps) {
 
 void LocalPorosity::compute(const double* x, const double* y, std::size_t n, double* eps) {
   prepare(x, y, n);
-  if (omp_get_max_threads() == 1) {
+  if (omp_get_max_threads() == 1 || omp_in_parallel()) {
     work();
   } else {
 #pragma omp parallel num_threads(2)

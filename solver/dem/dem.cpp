@@ -47,7 +47,7 @@ bool Dem::needs_rebuild(const Particles& p) const {
 
 void Dem::step(Particles& p, double dt) {
   kick_drift(p, dt);
-  if (step_count_ % kSortInterval == 0) {
+  if (sort_in_step_ && step_count_ % kSortInterval == 0) {
     sort_particles(p);
   } else if (needs_rebuild(p)) {
     list_.build(p.x.data(), p.y.data(), p.size());
@@ -56,6 +56,11 @@ void Dem::step(Particles& p, double dt) {
   compute_contact_forces(p, dt);
   gather_and_kick(p, dt);
   ++step_count_;
+}
+
+void Dem::sort_if_due(Particles& p, int steps) {
+  const long last = step_count_ + steps - 1;  // a multiple of the interval in [count, last]?
+  if (steps > 0 && last / kSortInterval * kSortInterval >= step_count_) sort_particles(p);
 }
 
 // Store particles in cell order (neighbours close in memory and in the

@@ -49,10 +49,18 @@ class Dem {
   void step(Particles& p, double dt);
   // Force the next step to rebuild (after positions were changed by hand).
   void invalidate_neighbours() { need_build_ = true; }
+  // The sorting (below) by the caller from now on: step() sorts no more,
+  // and sort_if_due(p, m) sorts before the next m steps when one of them
+  // is at a multiple of kSortInterval, so that the storage order holds
+  // over them (what was computed from a copy of the particles before the
+  // steps is applied to them by index after).
+  void sort_by_caller() { sort_in_step_ = false; }
+  void sort_if_due(Particles& p, int steps);
 
   // Steps taken; the particles are sorted by cell (storage order changes,
-  // `id` keeps identity) at every multiple of sort_interval steps, so a run
-  // restarted from a checkpoint with its step count sorts at the same steps.
+  // `id` keeps identity) at every multiple of kSortInterval steps (or just
+  // before it: sort_if_due), so a run restarted from a checkpoint with its
+  // step count sorts at the same steps.
   long step_count() const { return step_count_; }
   void set_step_count(long s) { step_count_ = s; }
   static constexpr long kSortInterval = 500;
@@ -91,6 +99,7 @@ class Dem {
   SpringDashpot pair_, wall_;
   NeighbourList list_;
   bool need_build_ = true;
+  bool sort_in_step_ = true;
   std::vector<double> pfx_, pfy_, pft_;   // per-pair force on the first particle, F_t
   std::vector<double> pfn_, prt_;         // per pair: F_n > 0, rolling torque (if on)
   double max_disp2_ = 0.0;

@@ -90,6 +90,7 @@ ModuleParameters module_parameters(const Case& c) {
           {c.domain_width, c.domain_height, c.domain_depth, c.particle_count, c.particle_diameter,
            c.particle_density, c.gravity, c.grid_nx, c.grid_ny},
           c.cfd_dt,
+          from_name(kStepOrders, "step_order", c.step_order),
           dem_parameters(c, d),
           gas_parameters(c),
           coupling_parameters(c),

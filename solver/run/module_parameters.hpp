@@ -7,6 +7,7 @@
 
 #include "solver/config/case.hpp"
 #include "solver/config/derived.hpp"
+#include "solver/config/step_order.hpp"
 #include "solver/coupling/interaction_scheme.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/gas/gas_parameters.hpp"
@@ -33,6 +34,7 @@ struct ModuleParameters {
   Derived derived;               // masses, contact laws and times, the DEM substep
   BedParameters bed;
   double cfd_dt;                 // s, the CFD step
+  StepOrder step_order;          // the DEM and the gas: one after the other, or side by side
   DemParameters dem;
   GasParameters gas;             // the inlet schedule included (gas.inlet)
   CouplingParameters coupling;

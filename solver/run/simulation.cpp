@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -15,6 +16,7 @@ namespace bubblebed {
 
 Simulation::Simulation(const ModuleParameters& m, Particles packed)
     : cfd_dt_(m.cfd_dt),
+      step_order_(m.step_order),
       dem_substeps_(m.derived.dem_substeps),
       dem_substep_(m.derived.dem_substep),
       guards_(m.guards),
@@ -30,9 +32,34 @@ Simulation::Simulation(const ModuleParameters& m, Particles packed)
   coupling_->update_gas_sources(particles_, gas_);
   eps_previous_ = coupling_->porosity();
   coupling_->update_particle_forces(particles_, gas_, 0);
+  if (step_order_ == StepOrder::overlapped) {
+    dem_.sort_by_caller();
+    for (auto* v : {&at_start_.x, &at_start_.y, &at_start_.vx, &at_start_.vy})
+      v->reserve(particles_.size());
+  }
 }
 
 void Simulation::step() {
+  if (step_order_ == StepOrder::overlapped) {
+    step_overlapped();
+  } else {
+    step_sequential();
+  }
+  eps_previous_ = coupling_->porosity();
+  ++steps_;
+  const std::string failure = guard_failure(guards_, particles_, dem_, gas_, gas_report_);
+  if (!failure.empty()) fail(failure);
+}
+
+// The gas step's input: the sources just computed, d eps/dt from the last
+// step's porosity, the inlet of this step's end, t_{n+1}.
+GasStepInput Simulation::gas_input() const {
+  return {coupling_->porosity(),   eps_previous_,           coupling_->beta_x(),
+          coupling_->beta_y(),     coupling_->particle_u(), coupling_->particle_v(),
+          cfd_dt_,                 (steps_ + 1) * cfd_dt_};
+}
+
+void Simulation::step_sequential() {
   Stopwatch clock;
   // eqs (12)-(13): the DEM substeps with the gas forces held
   for (int s = 0; s < dem_substeps_; ++s) dem_.step(particles_, dem_substep_);
@@ -40,14 +67,9 @@ void Simulation::step() {
   // eqs (6)-(8), (11): grid porosity, beta and v_p on the faces
   coupling_->update_gas_sources(particles_, gas_);
   const double sources_seconds = clock.lap();
-  // eqs (9)-(10): SIMPLER with d eps/dt from the last step's porosity and
-  // the inlet of this step's end, t_{n+1}, one thread; beside it (the
-  // positions are final) the kernel sum of eqs (1)-(3) on the other
-  // thread, joined by this one when the gas is done
-  const GasStepInput gas_input{coupling_->porosity(),   eps_previous_,
-                               coupling_->beta_x(),     coupling_->beta_y(),
-                               coupling_->particle_u(), coupling_->particle_v(),
-                               cfd_dt_,                 (steps_ + 1) * cfd_dt_};
+  // eqs (9)-(10): SIMPLER, one thread; beside it (the positions are final)
+  // the kernel sum of eqs (1)-(3) on the other thread, joined by this one
+  // when the gas is done
   double gas_seconds = 0.0;
   if (omp_get_max_threads() > 1 && coupling_->prepare_local_porosity(particles_, steps_ + 1)) {
     std::exception_ptr failure;
@@ -55,7 +77,7 @@ void Simulation::step() {
     {
       if (omp_get_thread_num() == 0) {
         try {
-          gas_report_ = gas_.step(gas_input);
+          gas_report_ = gas_.step(gas_input());
         } catch (...) {
           failure = std::current_exception();
         }
@@ -65,22 +87,92 @@ void Simulation::step() {
     }
     if (failure) std::rethrow_exception(failure);
   } else {
-    gas_report_ = gas_.step(gas_input);
+    gas_report_ = gas_.step(gas_input());
     gas_seconds = clock.seconds();
   }
-  eps_previous_ = coupling_->porosity();
   const double gas_phase_seconds = clock.lap();
-  ++steps_;
   // eqs (1)-(5), (12): the forces on the particles for the next step
-  coupling_->update_particle_forces(particles_, gas_, steps_);
+  coupling_->update_particle_forces(particles_, gas_, steps_ + 1);
   const double forces_seconds = clock.seconds();
   times_.dem = dem_seconds;
   times_.gas = gas_seconds;
   // the kernel sum's time not hidden behind the gas step
   times_.local_porosity = gas_phase_seconds - gas_seconds + coupling_->local_porosity_seconds();
   times_.grid_porosity = sources_seconds + forces_seconds - coupling_->local_porosity_seconds();
-  const std::string failure = guard_failure(guards_, particles_, dem_, gas_, gas_report_);
-  if (!failure.empty()) fail(failure);
+}
+
+// Two lanes, one per thread (one after the other on one thread, with the
+// same result): the DEM substeps move the particles while the gas steps
+// with the sources of the particles at the step's start (a copy), then
+// both lanes share the kernel sum of those positions. The drag of the
+// next step is that of the moved particles in the new gas, at the local
+// porosity of the step's start.
+void Simulation::step_overlapped() {
+  Stopwatch clock;
+  // sorted before the copy: what is computed from the copy is applied to
+  // the particles by index after the lanes
+  dem_.sort_if_due(particles_, dem_substeps_);
+  const double sort_s = clock.lap();
+  at_start_.x = particles_.x;
+  at_start_.y = particles_.y;
+  at_start_.vx = particles_.vx;
+  at_start_.vy = particles_.vy;
+  const bool kernel_sum = coupling_->prepare_local_porosity(at_start_, steps_ + 1);
+  OverlappedLanes lanes;
+  const auto lane = [&](int which) {
+    const Stopwatch lane_clock;
+    try {
+      if (which == 0) {
+        for (int s = 0; s < dem_substeps_; ++s) dem_.step(particles_, dem_substep_);
+      } else {
+        coupling_->update_gas_sources(at_start_, gas_);
+        lanes.sources_s = lane_clock.seconds();
+        gas_report_ = gas_.step(gas_input());
+      }
+      lanes.seconds[which] = lane_clock.seconds();
+      if (kernel_sum) coupling_->local_porosity_work();
+    } catch (...) {
+      lanes.failure[which] = std::current_exception();
+    }
+  };
+  if (omp_get_max_threads() > 1) {
+#pragma omp parallel num_threads(2)
+    {
+      // a team of one (OMP_THREAD_LIMIT, OMP_DYNAMIC) runs both lanes
+      if (omp_get_num_threads() == 1) {
+        lane(0);
+        lane(1);
+      } else {
+        lane(omp_get_thread_num());
+        if (omp_get_thread_num() == 0) lanes.beside = true;
+      }
+    }
+  } else {
+    lane(0);
+    lane(1);
+  }
+  for (const std::exception_ptr& f : lanes.failure)
+    if (f) std::rethrow_exception(f);
+  lanes.region_s = clock.lap();
+  coupling_->update_particle_forces(particles_, gas_, steps_ + 1);
+  set_overlapped_times(lanes, sort_s, clock.seconds());
+}
+
+// The split of an overlapped step into what each part added to its wall
+// time: the DEM lane in full, with the sort before it; of the gas lane
+// (sources, then the gas step) only what outlasted the DEM lane when it
+// ran beside it, shared in proportion; the kernel sum's rest after the
+// lanes (the copy and the binning before them included); the forces.
+void Simulation::set_overlapped_times(const OverlappedLanes& lanes, double sort_s,
+                                      double forces_s) {
+  const double dem = lanes.seconds[0], gas_lane = lanes.seconds[1];
+  const double shown = lanes.beside ? std::max(gas_lane - dem, 0.0) : gas_lane;
+  const double share = gas_lane > 0.0 ? shown / gas_lane : 0.0;
+  const double finish = coupling_->local_porosity_seconds();
+  times_.dem = sort_s + dem;
+  times_.gas = share * (gas_lane - lanes.sources_s);
+  times_.local_porosity = lanes.region_s - dem - shown + finish;
+  times_.grid_porosity = share * lanes.sources_s + forces_s - finish;
 }
 
 void Simulation::fail(const std::string& what) const {

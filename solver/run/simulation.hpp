@@ -6,6 +6,9 @@
 //   coupling.update_particle_forces(particles)    // eqs (1)-(5) drag, -V grad p
 //   guards                                        // NaN, overlap, CFL, domain, SIMPLER
 //
+// With step_order = "overlapped" (config/step_order.hpp) the substeps and
+// the gas step run side by side, the gas with the sources of the particles
+// at the step's start: docs/model.md#one-step.
 // `coupling` is the interaction scheme of the case (interaction_schemes.hpp).
 // Start: a settled bed (the packing stage) in gas at rest with the
 // hydrostatic pressure and the inlet flow switched on at t = 0 (or raised
@@ -19,6 +22,7 @@
 // bit for bit.
 #pragma once
 
+#include <exception>
 #include <memory>
 #include <string>
 
@@ -93,8 +97,21 @@ class Simulation {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  void step_sequential();
+  void step_overlapped();
+  GasStepInput gas_input() const;
+  // What the two lanes of an overlapped step took, s.
+  struct OverlappedLanes {
+    double seconds[2] = {0.0, 0.0};  // the DEM lane, the gas lane (until the kernel sum)
+    double sources_s = 0.0;          // of the gas lane: the grid porosity and the sources
+    double region_s = 0.0;           // the copy, the binning, the lanes and the kernel sum
+    bool beside = false;             // the lanes ran on two threads
+    std::exception_ptr failure[2];
+  };
+  void set_overlapped_times(const OverlappedLanes& lanes, double sort_s, double forces_s);
 
   double cfd_dt_;       // s
+  StepOrder step_order_;
   int dem_substeps_;    // per CFD step
   double dem_substep_;  // s
   GuardLimits guards_;
@@ -104,6 +121,9 @@ class Simulation {
   Dem dem_;
   GasSolver gas_;
   std::unique_ptr<InteractionScheme> coupling_;
+  // overlapped steps: x, y, vx, vy at the step's start (the other arrays
+  // empty), what the gas lane and the kernel sum read
+  Particles at_start_;
   CellField eps_previous_;  // grid porosity of the last gas step (d eps/dt)
   long steps_ = 0;
   GasStepReport gas_report_;

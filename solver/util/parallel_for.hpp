@@ -1,7 +1,8 @@
 // Split [0, n) into one contiguous block per OpenMP thread and call
 // kernel(begin, end) on each: for loops whose iterations are independent
-// (so the result does not depend on the thread count). With one thread, or
-// fewer than `min_items` items, no parallel region is entered (libgomp
+// (so the result does not depend on the thread count). With one thread,
+// fewer than `min_items` items, or inside a parallel region (a lane of an
+// overlapped step: run/simulation.cpp), no parallel region is entered (libgomp
 // allocates on a region's first use by a team, and for every single-thread
 // region: a step loop must not allocate). Each thread of a plain `omp
 // parallel` region calls the kernel on its share, so the compiler sees the
@@ -18,7 +19,7 @@ namespace bubblebed {
 
 template <class Kernel>
 void parallel_for(long n, Kernel&& kernel, long min_items = 1024) {
-  if (n < min_items || omp_get_max_threads() == 1) {
+  if (n < min_items || omp_get_max_threads() == 1 || omp_in_parallel()) {
     kernel(0L, n);
     return;
   }
@@ -33,7 +34,7 @@ void parallel_for(long n, Kernel&& kernel, long min_items = 1024) {
 // values the kernels return (0 for n = 0).
 template <class Kernel>
 double parallel_max(long n, Kernel&& kernel, long min_items = 1024) {
-  if (n < min_items || omp_get_max_threads() == 1) return kernel(0L, n);
+  if (n < min_items || omp_get_max_threads() == 1 || omp_in_parallel()) return kernel(0L, n);
   double result = 0.0;
 #pragma omp parallel reduction(max : result)
   {
@@ -48,7 +49,7 @@ double parallel_max(long n, Kernel&& kernel, long min_items = 1024) {
 // thread count.
 template <class Kernel>
 double parallel_min(long n, Kernel&& kernel, long min_items = 1024) {
-  if (n < min_items || omp_get_max_threads() == 1) return kernel(0L, n);
+  if (n < min_items || omp_get_max_threads() == 1 || omp_in_parallel()) return kernel(0L, n);
   double result = std::numeric_limits<double>::infinity();
 #pragma omp parallel reduction(min : result)
   {

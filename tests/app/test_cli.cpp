@@ -112,6 +112,18 @@ TEST(CliErrors, AnInfiniteOrNanPackingLimitIsRefused) {
   expect_error({"run", "--end_time", "inf"}, {"end_time = inf"});
 }
 
+// A command's option above zero names its bound in words, not CLI11's
+// range of 0 to the largest double written out in full.
+TEST(CliErrors, APositiveOptionSaysGreaterThanZero) {
+  const Outcome zero = cli({"bench", "dem", "--steps", "0"});
+  EXPECT_EQ(zero.code, exit_status(ExitCode::bad_input));
+  EXPECT_NE(zero.err.find("--steps: '0' is not > 0"), std::string::npos) << zero.err;
+  const Outcome word = cli({"bench", "pair", "--seconds", "soon"});
+  EXPECT_EQ(word.code, exit_status(ExitCode::bad_input));
+  EXPECT_NE(word.err.find("--seconds: 'soon' is not a number"), std::string::npos) << word.err;
+  EXPECT_EQ(word.err.find("1797693"), std::string::npos) << word.err;
+}
+
 TEST(CliErrors, UnknownOptionAndMissingSubcommand) {
   EXPECT_EQ(cli({"pack", "--frictoin", "0.2"}).code, exit_status(ExitCode::bad_input));
   EXPECT_EQ(cli({}).code, exit_status(ExitCode::bad_input));

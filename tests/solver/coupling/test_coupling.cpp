@@ -103,34 +103,59 @@ TEST(Coupling, HeldPackedBedHasTheErgunPressureDrop) {
   }
 }
 
+namespace {
+
+// Two threads for `before` + `after` steps, saved after `before`, against
+// one thread from that checkpoint: the same particles, forces and gas.
+void expect_restart_and_threads_do_not_matter(const Case& c, int before, int after) {
+  const std::string scheme = c.coupling + ", " + c.step_order;
+  omp_set_num_threads(2);
+  Simulation a(module_parameters(c), bed_test::packed(c));
+  for (int k = 0; k < before; ++k) a.step();
+  a.save("restart_test.bbck");
+  for (int k = 0; k < after; ++k) a.step();
+  omp_set_num_threads(1);
+  Simulation b(module_parameters(c), bed_test::packed(c));
+  b.load("restart_test.bbck");
+  for (int k = 0; k < after; ++k) b.step();
+  ASSERT_EQ(a.steps(), b.steps());
+  const Particles &pa = a.particles(), &pb = b.particles();
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    ASSERT_EQ(pa.id[i], pb.id[i]);
+    ASSERT_EQ(pa.x[i], pb.x[i]) << scheme << " particle " << i;
+    ASSERT_EQ(pa.vy[i], pb.vy[i]) << scheme << " particle " << i;
+    ASSERT_EQ(pa.fy_ext[i], pb.fy_ext[i]) << scheme << " particle " << i;
+  }
+  for (std::size_t k = 0; k < a.gas().v().size(); ++k)
+    ASSERT_EQ(a.gas().v()[k], b.gas().v()[k]) << scheme << " face " << k;
+  for (std::size_t k = 0; k < a.gas().p().size(); ++k)
+    ASSERT_EQ(a.gas().p()[k], b.gas().p()[k]) << scheme << " cell " << k;
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+}  // namespace
+
 TEST(Coupling, RestartContinuesBitForBitAndThreadsDoNotMatter) {
   for (const char* scheme : {"decoupled", "coupled"}) {
     Case c = bed_test::half_bed_case();
     c.coupling = scheme;
     c.local_porosity_interval = 3;  // the local porosity is state between sums
-    omp_set_num_threads(2);
-    Simulation a(module_parameters(c), bed_test::packed(c));
-    for (int k = 0; k < 20; ++k) a.step();
-    a.save("restart_test.bbck");
-    for (int k = 0; k < 20; ++k) a.step();
-    omp_set_num_threads(1);
-    Simulation b(module_parameters(c), bed_test::packed(c));
-    b.load("restart_test.bbck");
-    for (int k = 0; k < 20; ++k) b.step();
-    ASSERT_EQ(a.steps(), b.steps());
-    const Particles &pa = a.particles(), &pb = b.particles();
-    for (std::size_t i = 0; i < pa.size(); ++i) {
-      ASSERT_EQ(pa.id[i], pb.id[i]);
-      ASSERT_EQ(pa.x[i], pb.x[i]) << scheme << " particle " << i;
-      ASSERT_EQ(pa.vy[i], pb.vy[i]) << scheme << " particle " << i;
-      ASSERT_EQ(pa.fy_ext[i], pb.fy_ext[i]) << scheme << " particle " << i;
-    }
-    for (std::size_t k = 0; k < a.gas().v().size(); ++k)
-      ASSERT_EQ(a.gas().v()[k], b.gas().v()[k]) << scheme << " face " << k;
-    for (std::size_t k = 0; k < a.gas().p().size(); ++k)
-      ASSERT_EQ(a.gas().p()[k], b.gas().p()[k]) << scheme << " cell " << k;
+    expect_restart_and_threads_do_not_matter(c, 20, 20);
   }
-  omp_set_num_threads(omp_get_num_procs());
+}
+
+// Overlapped steps: the two lanes on two threads, one after the other on
+// one; the particles sorted at the start of the CFD step whose substeps
+// reach a multiple of the sorting interval (here DEM step 500, in CFD step
+// 166 of 3 substeps, after the restart).
+TEST(Coupling, OverlappedStepsRestartBitForBitAndThreadsDoNotMatter) {
+  for (const char* scheme : {"decoupled", "coupled"}) {
+    Case c = bed_test::half_bed_case();
+    c.coupling = scheme;
+    c.step_order = "overlapped";
+    c.local_porosity_interval = 3;
+    expect_restart_and_threads_do_not_matter(c, 150, 30);
+  }
 }
 
 // Discs in every cell of the gas grid, the top row and the right column

@@ -38,3 +38,19 @@ TEST(FluidizationCurve, CoupledSchemePlateauIsTheBuoyantWeight) {
   // the fixed bed below minimum fluidization carries less than the weight
   EXPECT_LT(curve.front().dp_mean, 0.5 * weight);
 }
+
+// Overlapped steps (the gas one CFD step behind the particles) keep the
+// momentum balance of the time means: the same plateau, the same
+// tolerance.
+TEST(FluidizationCurve, OverlappedStepsKeepThePlateauAtTheBuoyantWeight) {
+  Case c = bed_test::full_bed_case();
+  c.coupling = "coupled";
+  c.step_order = "overlapped";
+  c.inlet_velocity = 0.2;
+  Simulation sim(module_parameters(c), bed_test::packed(c));
+  const double weight = buoyant_weight_per_area(module_parameters(c));
+  const auto curve = fluidization_curve(sim, {{0.2, 0.05, 0.05}, {0.6, 0.2, 0.0}, {0.9, 0.2, 0.8}});
+  std::printf("  overlapped, U = 0.9 m/s: dp = %.1f Pa = %.3f of the weight\n",
+              curve.back().dp_mean, curve.back().dp_mean / weight);
+  EXPECT_NEAR(curve.back().dp_mean, weight, 0.02 * weight);
+}
