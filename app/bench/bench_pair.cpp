@@ -13,6 +13,7 @@
 #include "app/case/case_options.hpp"
 #include "app/jobs/child_runs.hpp"
 #include "app/run/pack_command.hpp"
+#include "solver/util/number_text.hpp"
 
 namespace bubblebed {
 
@@ -36,18 +37,12 @@ struct ScratchDir {
   ScratchDir& operator=(const ScratchDir&) = delete;
 };
 
-// A time as the command line takes it, every digit kept.
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", v);
-  return text;
-}
 
 // The run of the bench: the case's file, its pack file, output off.
 ChildJob run_job(const std::string& program, const fs::path& dir, const std::string& name,
                  const std::string& pack_file, double seconds) {
   return {{program, "run", (dir / "case.toml").string(), "--run_dir", (dir / name).string(),
-           "--pack_file", pack_file, "--end_time", number(seconds),
+           "--pack_file", pack_file, "--end_time", shortest_text(seconds),
            "--output_interval", "0", "--frame_interval", "0", "--bubble_interval", "0",
            "--overwrite"},
           (dir / (name + ".log")).string()};
