@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "solver/laws/kernel.hpp"
+#include "solver/util/parallel_for.hpp"
 
 namespace bubblebed {
 namespace {
@@ -216,7 +217,7 @@ void LocalPorosity::finish(double* eps) {
 
 void LocalPorosity::compute(const double* x, const double* y, std::size_t n, double* eps) {
   prepare(x, y, n);
-  if (omp_get_max_threads() == 1 || omp_in_parallel()) {
+  if (one_thread_here()) {
     work();
   } else {
 #pragma omp parallel num_threads(2)

@@ -17,9 +17,13 @@
 
 namespace bubblebed {
 
+// One thread here: the team is one thread, or this is already inside a
+// parallel region.
+inline bool one_thread_here() { return omp_get_max_threads() == 1 || omp_in_parallel(); }
+
 template <class Kernel>
 void parallel_for(long n, Kernel&& kernel, long min_items = 1024) {
-  if (n < min_items || omp_get_max_threads() == 1 || omp_in_parallel()) {
+  if (n < min_items || one_thread_here()) {
     kernel(0L, n);
     return;
   }
@@ -34,7 +38,7 @@ void parallel_for(long n, Kernel&& kernel, long min_items = 1024) {
 // values the kernels return (0 for n = 0).
 template <class Kernel>
 double parallel_max(long n, Kernel&& kernel, long min_items = 1024) {
-  if (n < min_items || omp_get_max_threads() == 1 || omp_in_parallel()) return kernel(0L, n);
+  if (n < min_items || one_thread_here()) return kernel(0L, n);
   double result = 0.0;
 #pragma omp parallel reduction(max : result)
   {
@@ -49,7 +53,7 @@ double parallel_max(long n, Kernel&& kernel, long min_items = 1024) {
 // thread count.
 template <class Kernel>
 double parallel_min(long n, Kernel&& kernel, long min_items = 1024) {
-  if (n < min_items || omp_get_max_threads() == 1 || omp_in_parallel()) return kernel(0L, n);
+  if (n < min_items || one_thread_here()) return kernel(0L, n);
   double result = std::numeric_limits<double>::infinity();
 #pragma omp parallel reduction(min : result)
   {
