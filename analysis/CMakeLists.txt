@@ -3,7 +3,7 @@
 # report writers). Its own library: linked by app/ and render/, not part of
 # the solver, of which it includes only the error families (solver/util/errors.hpp).
 # The experiment's data (cases/reference/vanwachem2001), embedded.
-foreach(name height relative_pressure solids_fraction)
+foreach(name height relative_pressure solids_fraction pressure_psd)
   bubblebed_read_embedded(BUBBLEBED_REFERENCE_${name}
                           ${PROJECT_SOURCE_DIR}/cases/reference/vanwachem2001/${name}.csv)
 endforeach()
@@ -19,6 +19,7 @@ add_library(bubblebed_analysis STATIC
   run_analysis.cpp
   run_statistics.cpp
   seed_comparison.cpp
+  spectrum_band.cpp
   signal_analysis.cpp
   window_statistics.cpp
   bubble_report.cpp

@@ -33,6 +33,7 @@ const char* embedded_reference_csv(const std::string& file_name) {
   if (file_name == "height.csv") return kReferenceHeightCsv;
   if (file_name == "relative_pressure.csv") return kReferenceRelativePressureCsv;
   if (file_name == "solids_fraction.csv") return kReferenceSolidsFractionCsv;
+  if (file_name == "pressure_psd.csv") return kReferencePressurePsdCsv;
   return nullptr;
 }
 

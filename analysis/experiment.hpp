@@ -20,7 +20,8 @@ struct ExperimentSeries {
 };
 
 // The embedded copy of cases/reference/vanwachem2001/<file_name> ("height.csv",
-// "relative_pressure.csv", "solids_fraction.csv"), or nullptr.
+// "relative_pressure.csv", "solids_fraction.csv", "pressure_psd.csv"), or
+// nullptr.
 const char* embedded_reference_csv(const std::string& file_name);
 
 // The experiment's three series parsed from the embedded copies.

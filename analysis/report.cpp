@@ -1,7 +1,7 @@
 #include "analysis/report.hpp"
 
 #include <algorithm>
-
+#include <cmath>
 #include <sstream>
 #include <tuple>
 
@@ -99,6 +99,12 @@ void write_paper_csv(const SignalComparison& c, const std::string& source,
     if (!text.empty()) csv_row(out, c.name, quantity, source, text, "text");
 }
 
+// "1.95-3.00", a missing edge "-".
+std::string band_text(const SpectrumBand& b) {
+  const auto edge = [](double f) { return std::isnan(f) ? std::string("-") : fixed(f, 2); };
+  return edge(b.low_hz) + "-" + edge(b.high_hz);
+}
+
 void write_steady_rows(const SteadySignal& s, std::ostream& out) {
   const int d = decimals_for(s.unit);
   const WindowStatistics& w = s.windows;
@@ -116,11 +122,14 @@ void write_steady_rows(const SteadySignal& s, std::ostream& out) {
       {"cycles in a window", &w.cycles, 2, ex(e.cycles.cycles, 2)}};
   for (const auto& [name, f, dd, experiment] : rows)
     out << "| " << name << " | " << spread(*f, dd) << " | " << experiment << " |\n";
-  if (s.welch.segments > 0)
-    out << "| Welch peak [Hz] | " << fixed(s.welch.dominant.frequency_hz, 2) << " ("
-        << s.welch.segments << " half-overlapping segments of " << fixed(kWelchSegment, 0)
-        << " s, resolution "
-        << fixed(s.welch.dominant.resolution_hz, 2) << " Hz) | |\n";
+  if (s.welch.segments == 0) return;
+  const bool measured = !std::isnan(s.measured_band.peak_hz);
+  out << "| Welch peak [Hz] | " << fixed(s.welch.dominant.frequency_hz, 2) << " ("
+      << s.welch.segments << " half-overlapping segments of " << fixed(kWelchSegment, 0)
+      << " s, resolution " << fixed(s.welch.dominant.resolution_hz, 2) << " Hz) | "
+      << (measured ? fixed(s.measured_band.peak_hz, 2) + " (its measured spectrum)" : "") << " |\n"
+      << "| Welch band above half the peak [Hz] | " << band_text(s.band) << " | "
+      << (measured ? band_text(s.measured_band) : "") << " |\n";
 }
 
 void write_steady(const SteadyAnalysis& st, std::ostream& out) {
@@ -247,8 +256,15 @@ void write_steady_csv(const RunAnalysis& a, std::ostream& out) {
     row(s.name, "mean", w.mean, s.unit);
     row(s.name, "dominant_frequency", w.frequency, "Hz");
     row(s.name, "cycles", w.cycles, "-");
-    if (s.welch.segments > 0)
-      out << s.name << ",welch_peak,value," << number(s.welch.dominant.frequency_hz) << ",Hz\n";
+    if (s.welch.segments > 0) {
+      out << s.name << ",welch_peak,value," << number(s.welch.dominant.frequency_hz) << ",Hz\n"
+          << s.name << ",welch_band_low,value," << number(s.band.low_hz) << ",Hz\n"
+          << s.name << ",welch_band_high,value," << number(s.band.high_hz) << ",Hz\n";
+      if (!std::isnan(s.measured_band.peak_hz))
+        out << s.name << ",experiment_psd_peak,value," << number(s.measured_band.peak_hz) << ",Hz\n"
+            << s.name << ",experiment_psd_band_low,value," << number(s.measured_band.low_hz) << ",Hz\n"
+            << s.name << ",experiment_psd_band_high,value," << number(s.measured_band.high_hz) << ",Hz\n";
+    }
   }
   write_bubble_steady_rows(a.bubbles, row);
   const FlowStatistics& f = a.steady.flow;

@@ -139,6 +139,13 @@ RunAnalysis analyze_run(const RunSeries& raw, const ExperimentSeries& experiment
     steady.push_back(in);
   }
   a.steady = analyze_steady(run, steady);
+  // The experiment's measured pressure spectrum, beside the run's Welch
+  // spectrum of the same signal (the paper's bed only: the experiment given)
+  for (SteadySignal& s : a.steady.signals)
+    if (s.name.rfind("relative_pressure", 0) == 0 && s.has_experiment) {
+      const PowerSpectrum psd = experiment_pressure_psd();
+      s.measured_band = half_maximum_band(psd.frequency_hz, psd.power);
+    }
   for (const auto& c : a.signals) add_notes(c, a.notes);
   for (const auto& c : a.other_bed_heights) add_notes(c, a.notes);
   return a;

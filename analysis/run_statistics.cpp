@@ -7,6 +7,7 @@
 #include "analysis/csv_table.hpp"
 #include "analysis/spectrum.hpp"
 #include "analysis/steady_analysis.hpp"
+#include "analysis/window_statistics.hpp"
 
 namespace bubblebed {
 namespace {
@@ -17,8 +18,17 @@ std::vector<double> steady_part(const Series& s, double step_s) {
   return resample_uniform(clip_to_window(s, kSteadyStart, s.t_s.back()), step_s).value;
 }
 
-SignalFigures figures(const std::vector<double>& v, double step_s) {
+// Mean, standard deviation and Welch peak of the steady part v, and the
+// window amplitudes of the whole series s.
+SignalFigures figures(const Series& s, double step_s, double window_s, bool subtract_mean) {
+  const std::vector<double> v = steady_part(s, step_s);
   SignalFigures f;
+  const WindowStatistics w = window_statistics(s, kSteadyStart, window_s, step_s, subtract_mean);
+  if (w.windows > 0) {  // else NaN: the run is shorter than one window after 2 s
+    f.window_min = w.min.mean;
+    f.window_max = w.max.mean;
+    f.window_range = w.range.mean;
+  }
   double sum = 0.0, sum2 = 0.0;
   for (double x : v) sum += x;
   f.mean = sum / static_cast<double>(v.size());
@@ -54,9 +64,9 @@ std::vector<double> solids_profile(const SolidsRows& r) {
 RunStatistics run_statistics(const RunSeries& run, const SolidsRows& rows) {
   RunStatistics s;
   const std::vector<double> solids = steady_part(run.solids_fraction, run.step_s);
-  s.solids_fraction = figures(solids, run.step_s);
-  s.pressure = figures(steady_part(run.pressure, run.step_s), run.step_s);
-  s.bed_height = figures(steady_part(run.bed_height_p99, run.step_s), run.step_s);
+  s.solids_fraction = figures(run.solids_fraction, run.step_s, kSolidsWindow, false);
+  s.pressure = figures(run.pressure, run.step_s, kPressureWindow, true);
+  s.bed_height = figures(run.bed_height_p99, run.step_s, kBedWindow, false);
   s.solids_pdf = density_histogram(solids, 0.0, kPdfMax, kPdfBins);
   s.solids_profile = solids_profile(rows);
   s.field_frames = rows.frames;

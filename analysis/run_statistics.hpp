@@ -2,7 +2,10 @@
 // steady part (t >= 2 s, analysis/steady_analysis.hpp):
 //   - the three signals of the paper (solids fraction and pressure at the
 //     probe, bed height p99): mean, standard deviation and the Welch
-//     spectrum's dominant frequency (4 s segments, half overlapping);
+//     spectrum's dominant frequency (4 s segments, half overlapping); and
+//     the amplitudes the validation compares: the minimum, the maximum and
+//     the range within each of the paper's windows, averaged over the
+//     windows (window_statistics.hpp; the pressure about its window mean);
 //   - the probability density of the probe's solids fraction (the
 //     diagnostics' interval means, 24 bins over [0, 0.6]);
 //   - the time-averaged solids fraction against height, from the fields
@@ -12,6 +15,7 @@
 // (app/analyze/run_statistics_files.hpp).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "analysis/run_series.hpp"
@@ -20,6 +24,7 @@ namespace bubblebed {
 
 struct SignalFigures {
   double mean = 0.0, std = 0.0, frequency_hz = 0.0;
+  double window_min = NAN, window_max = NAN, window_range = NAN;  // means over the windows
 };
 
 struct RunStatistics {

@@ -19,6 +19,12 @@ const Figure kFigures[] = {
     {"bed_mean_m", [](const RunStatistics& s) { return s.bed_height.mean; }},
     {"bed_std_m", [](const RunStatistics& s) { return s.bed_height.std; }},
     {"bed_f_hz", [](const RunStatistics& s) { return s.bed_height.frequency_hz; }},
+    // the validation's amplitudes, window by window
+    {"solids_window_min", [](const RunStatistics& s) { return s.solids_fraction.window_min; }},
+    {"pressure_window_range_pa", [](const RunStatistics& s) { return s.pressure.window_range; }},
+    {"bed_window_min_m", [](const RunStatistics& s) { return s.bed_height.window_min; }},
+    {"bed_window_max_m", [](const RunStatistics& s) { return s.bed_height.window_max; }},
+    {"bed_window_range_m", [](const RunStatistics& s) { return s.bed_height.window_range; }},
 };
 
 std::vector<double> mean_of(const std::vector<std::vector<double>>& v) {

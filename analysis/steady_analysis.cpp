@@ -61,6 +61,7 @@ SteadyAnalysis analyze_steady(const RunSeries& run, const std::vector<SteadyInpu
     s.windows = window_statistics(*in.series, a.start_s, in.window_s, run.step_s, in.subtract_mean);
     const std::vector<double> v = steady_values(*in.series, a.start_s, run.step_s);
     if (v.size() >= segment) s.welch = welch_spectrum(v, run.step_s, segment);
+    s.band = welch_band(s.welch);
     a.signals.push_back(s);
   }
   FlowStatistics& f = a.flow;

@@ -16,12 +16,16 @@
 #include "analysis/experiment.hpp"
 #include "analysis/run_series.hpp"
 #include "analysis/spectrum.hpp"
+#include "analysis/spectrum_band.hpp"
 #include "analysis/window_statistics.hpp"
 
 namespace bubblebed {
 
 // The steady part starts here (the paper's windows start at 2 s).
 inline constexpr double kSteadyStart = 2.0;  // s
+// The paper's window lengths: 2 s for the solids fraction and the bed
+// height, 3 s for the pressure (docs/model.md#what-is-measured).
+inline constexpr double kSolidsWindow = 2.0, kBedWindow = 2.0, kPressureWindow = 3.0;  // s
 // Welch segments [choice]: 4 s, a resolution of 0.25 Hz, some 10 bubble
 // cycles each.
 inline constexpr double kWelchSegment = 4.0;  // s
@@ -39,6 +43,8 @@ struct SteadySignal {
   std::string name, label, unit;
   WindowStatistics windows;
   WelchSpectrum welch;         // segments = 0: the steady part is too short
+  SpectrumBand band;           // the Welch spectrum's peak and half-maximum band
+  SpectrumBand measured_band;  // the experiment's measured spectrum's, if it has one
   SignalAnalysis experiment;   // the experiment's window (the paper's)
   bool has_experiment = false;
 };

@@ -1,8 +1,11 @@
 #include "render/analysis_plots.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "analysis/spectrum.hpp"
+#include "analysis/spectrum_band.hpp"
 #include "analysis/text_format.hpp"
 #include "render/bubble_plots.hpp"
 #include "render/plots.hpp"
@@ -28,6 +31,40 @@ render::Series spectrum_line(const std::string& name, const PowerSpectrum& p, do
       out.y.push_back(p.power[k]);
     }
   return out;
+}
+
+// The spectrum over its peak at f >= min_hz: shapes of spectra whose
+// normalisations differ, side by side.
+render::Series normalised_line(const std::string& name, const PowerSpectrum& p, double min_hz,
+                               double max_hz, LineStyle style) {
+  double peak = 0.0;
+  for (std::size_t k = 0; k < p.power.size(); ++k)
+    if (p.frequency_hz[k] >= min_hz) peak = std::max(peak, p.power[k]);
+  render::Series out{name, {}, {}, style};
+  for (std::size_t k = 0; k < p.frequency_hz.size() && p.frequency_hz[k] <= max_hz; ++k)
+    if (p.frequency_hz[k] >= min_hz && p.power[k] > 0.0) {
+      out.x.push_back(p.frequency_hz[k]);
+      out.y.push_back(p.power[k] / peak);
+    }
+  return out;
+}
+
+// The run's Welch spectrum of the pressure against the experiment's
+// measured one, each over its peak; false when there is nothing to plot.
+bool plot_measured_spectrum(const std::string& png, const RunAnalysis& analysis) {
+  for (const SteadySignal& s : analysis.steady.signals) {
+    if (s.welch.segments == 0 || std::isnan(s.measured_band.peak_hz)) continue;
+    const std::string span = fixed(analysis.steady.start_s, 0) + "-" +
+                             fixed(analysis.steady.end_s, 1) + " s";
+    plot_lines(png, "Pressure spectrum at 45 mm against the experiment's, each over its peak",
+               "frequency [Hz]", "power / the peak's [-]",
+               {normalised_line("simulation, Welch, " + span, s.welch.spectrum,
+                                s.welch.dominant.resolution_hz, 10.0, LineStyle::solid),
+                normalised_line("experiment (van Wachem et al. 2001), its measured spectrum",
+                                experiment_pressure_psd(), 0.0, 10.0, LineStyle::markers)});
+    return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -84,6 +121,7 @@ std::vector<std::string> write_analysis_plots(const std::string& dir, const RunS
                   "power [Pa^2 per bin]", spectra);
   else
     written.pop_back();
+  if (!plot_measured_spectrum(path("pressure_psd.png"), analysis)) written.pop_back();
   for (const std::string& png : write_bubble_plots(dir, analysis.bubbles)) written.push_back(png);
   return written;
 }

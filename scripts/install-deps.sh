@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(cmake g++ make libvtk9-dev libeigen3-dev libosmesa6-dev fonts-dejavu-core
           libcli11-dev libtomlplusplus-dev libgtest-dev libpng-dev zlib1g-dev parallel ffmpeg chromium
           python3-sphinx python3-myst-parser furo graphviz
-          jupyter-notebook python3-nbconvert python3-pandas python3-matplotlib python3-ipykernel)
+          jupyter-notebook jupyter-nbconvert python3-nbconvert python3-pandas python3-matplotlib python3-ipykernel)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -109,7 +109,7 @@ void DecoupledScheme::particle_drag(Particles& p, const GasSolver&, long step) {
       p.drag_x[i] = k * sx;
       p.drag_y[i] = k * sy;
     }
-  });
+  }, kHeavyItems);
 }
 
 }  // namespace bubblebed

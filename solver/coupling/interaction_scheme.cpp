@@ -40,7 +40,7 @@ void InteractionScheme::update_particle_forces(Particles& p, const GasSolver& ga
   parallel_for(static_cast<long>(n), [&](long b, long e) {
     interpolate_gas(grid_, gas.u(), gas.v(), gas.p(), p.x.data() + b, p.y.data() + b, e - b,
                     {ug_.data() + b, vg_.data() + b, dpdx_.data() + b, dpdy_.data() + b});
-  });
+  }, kHeavyItems);
   particle_drag(p, gas, step);
   // eq (12): drag and -V grad p, held over the DEM substeps
   // (the sums in locals: in the members, every store waited for the last)

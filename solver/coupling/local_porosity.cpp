@@ -7,17 +7,17 @@
 
 #include "solver/laws/kernel.hpp"
 #include "solver/util/parallel_for.hpp"
+#include "solver/util/simd_clones.hpp"
 
 namespace bubblebed {
 namespace {
 
 // Sum over j in [j0, j1) of shape(|r_i - r_j| / l), also added to acc[j].
 // T = double, or float (single_precision: 8 lanes a vector instead of 4).
-// Each is compiled twice, for x86-64-v3 (AVX2) and the baseline (SSE2),
-// chosen at run time: -march=native stays an opt-in. The range is covered
-// by whole vectors, the lanes past j1 masked to 0 (they read and
-// write the arrays' padding or later particles, adding 0): no scalar
-// remainder loop, which took a third of the time of the short ranges.
+// Each is compiled for AVX2 and the baseline (util/simd_clones.hpp). The
+// range is covered by whole vectors, the lanes past j1 masked to 0 (they
+// read and write the arrays' padding or later particles, adding 0): no
+// scalar remainder loop, which took a third of the time of the short ranges.
 template <class T>
 [[gnu::always_inline]] inline T pair_row_of(T xi, T yi, const T* __restrict xs,
                                             const T* __restrict ys, T* __restrict acc, int j0,
@@ -40,11 +40,6 @@ template <class T>
   return sum;
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define BUBBLEBED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define BUBBLEBED_CLONES
-#endif
 BUBBLEBED_CLONES double pair_row(double xi, double yi, const double* xs, const double* ys,
                                  double* acc, int j0, int j1, double inv_l) {
   return pair_row_of(xi, yi, xs, ys, acc, j0, j1, inv_l);

@@ -17,6 +17,11 @@
 
 namespace bubblebed {
 
+// Where a loop's items are heavy (some 100 ns each: the gas interpolated
+// at a particle, a drag law with its exp and log), a parallel region (a few
+// us) pays from some hundred of them, not from the default's thousand.
+inline constexpr long kHeavyItems = 128;
+
 // One thread here: the team is one thread, or this is already inside a
 // parallel region.
 inline bool one_thread_here() { return omp_get_max_threads() == 1 || omp_in_parallel(); }

@@ -114,10 +114,16 @@ TEST(AccuracyStudy, StatisticsOfLongRunsAgainstTheReferencesSeedScatter) {
   const auto t = read_columns("accuracy_stats/statistics.csv");
   for (const char* figure : {"solids_mean", "solids_std", "solids_f_hz", "pressure_mean_pa",
                              "pressure_std_pa", "pressure_f_hz", "bed_mean_m", "bed_std_m",
-                             "bed_f_hz", "solids_pdf_l1", "solids_profile_rms"}) {
+                             "bed_f_hz", "solids_window_min", "pressure_window_range_pa",
+                             "bed_window_min_m", "bed_window_max_m", "bed_window_range_m",
+                             "solids_pdf_l1", "solids_profile_rms"}) {
     const std::string f = figure;
     ASSERT_EQ(t.count(f + "_error"), 1u) << f;
     ASSERT_EQ(t.at(f + "_error").size(), 2u);  // the reference first, then the row
+    if (f.find("_window_") != std::string::npos) {  // 2.5 s: no whole window after 2 s
+      EXPECT_TRUE(std::isnan(t.at(f + "_error")[1])) << f;
+      continue;
+    }
     EXPECT_GE(t.at(f + "_scatter")[0], 0.0) << f;
     if (f == "solids_pdf_l1" || f == "solids_profile_rms")
       EXPECT_NEAR(t.at(f + "_error")[0], 0.5 * t.at(f + "_scatter")[0],

@@ -67,17 +67,22 @@ TEST(CaseLibrary, EverySceneSaysWhatItShowsWhatToExpectAndItsRunTime) {
   }
 }
 
-// The exercises' classroom sweeps are the classroom bed: every key but the
-// run's length and outputs, and the pack file (a sweep packs into its own
-// directory), is the classroom case's.
+// The exercises' classroom sweeps are the classroom bed: every key is the
+// classroom case's but the run's section and outputs, the pack file (a
+// sweep packs into its own directory) and the step order. A sweep runs two
+// runs of one thread at a time, and on one thread the overlapped order
+// gains nothing, so the sweeps keep the paper's sequential one (the two
+// orders give the same classroom bed within the seeds' spread,
+// docs/performance.md).
 TEST(CaseLibrary, TheClassroomSweepsAreTheClassroomBed) {
   const Case bed = scene("classroom");
   for (const char* sweep : {"classroom_onset", "classroom_lambda", "classroom_schemes"}) {
     const Case c = read_case_file(kCases + "exercises/" + sweep + ".toml", {"sweep"}).c;
+    EXPECT_EQ(c.threads, 1) << sweep;
     for (const CaseKey& k : case_keys()) {
       if (k.section == Section::output || k.section == Section::frames ||
-          (k.section == Section::run && std::string(k.name) != "threads") ||
-          std::string(k.name) == "pack_file")
+          k.section == Section::run || std::string(k.name) == "pack_file" ||
+          std::string(k.name) == "step_order")
         continue;
       EXPECT_EQ(key_value_text(k, c), key_value_text(k, bed)) << sweep << ": " << k.name;
     }
