@@ -4,6 +4,8 @@
 //   solids_fraction.png    solids fraction at 45 mm, the experiment's overlaid
 //   relative_pressure.png  relative pressure at 45 mm, the experiment's overlaid
 //   pressure_spectrum.png  power spectra of the relative pressure in the paper's window
+//   pressure_psd.png       the pressure's Welch spectrum of the steady part against the
+//                          experiment's measured spectrum, each over its peak
 // The run's signals are drawn as analysed (low-passed, run_analysis.hpp).
 #pragma once
 

@@ -48,6 +48,7 @@ const std::pair<const char*, const char*> kPlots[] = {
     {"solids_fraction.png", "Solids fraction on the probe line, the experiment overlaid"},
     {"relative_pressure.png", "Relative pressure on the probe line, the experiment overlaid"},
     {"pressure_spectrum.png", "Power spectrum of the relative pressure"},
+    {"pressure_psd.png", "The pressure's Welch spectrum against the experiment's measured one"},
     {"bubble_sizes.png", "Bubble size against height, Darton et al. (1977)"},
     {"bubble_rise.png", "Bubble rise velocity against size, Pyle & Harrison (1967)"}};
 
