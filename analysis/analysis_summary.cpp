@@ -52,12 +52,6 @@ void short_run_lines(const RunSeries& run, const RunExtent& e, std::vector<std::
                     std::to_string(e.bubbles_erupted) + " erupted at the surface");
 }
 
-// "1.95-3.00 Hz", a missing edge "-".
-std::string band_hz(const SpectrumBand& b) {
-  const auto edge = [](double f) { return std::isnan(f) ? std::string("-") : fixed(f, 2); };
-  return edge(b.low_hz) + "-" + edge(b.high_hz) + " Hz";
-}
-
 // "+17%", "-4%".
 std::string signed_percent(double fraction) {
   return (fraction >= 0.0 ? "+" : "") + fixed(100.0 * fraction, 0) + "%";
@@ -103,11 +97,11 @@ std::vector<std::string> summary_lines(const RunAnalysis& a, const RunSeries& ru
     std::string line = "  pressure spectrum, " + fixed(a.steady.start_s, 0) + "-" +
                        fixed(a.steady.end_s, 1) + " s (Welch): peak " +
                        fixed(s.band.peak_hz, 2) + " Hz, band above half its power " +
-                       band_hz(s.band);
+                       band_text(s.band) + " Hz";
     const SpectrumBand& m = s.measured_band;
     if (!std::isnan(m.peak_hz))
       line += "; the experiment's measured spectrum: peak " + fixed(m.peak_hz, 2) + " Hz, band " +
-              band_hz(m) + " (the run's peak " +
+              band_text(m) + " Hz (the run's peak " +
               (s.band.peak_hz >= m.low_hz && s.band.peak_hz <= m.high_hz ? "inside" : "outside") +
               " it, " + signed_percent(s.band.peak_hz / m.peak_hz - 1.0) + ")";
     lines.push_back(line);

@@ -99,12 +99,6 @@ void write_paper_csv(const SignalComparison& c, const std::string& source,
     if (!text.empty()) csv_row(out, c.name, quantity, source, text, "text");
 }
 
-// "1.95-3.00", a missing edge "-".
-std::string band_text(const SpectrumBand& b) {
-  const auto edge = [](double f) { return std::isnan(f) ? std::string("-") : fixed(f, 2); };
-  return edge(b.low_hz) + "-" + edge(b.high_hz);
-}
-
 void write_steady_rows(const SteadySignal& s, std::ostream& out) {
   const int d = decimals_for(s.unit);
   const WindowStatistics& w = s.windows;

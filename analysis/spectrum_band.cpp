@@ -5,6 +5,7 @@
 
 #include "analysis/csv_table.hpp"
 #include "analysis/experiment.hpp"
+#include "analysis/text_format.hpp"
 
 namespace bubblebed {
 namespace {
@@ -44,6 +45,11 @@ SpectrumBand half_maximum_band(const std::vector<double>& f_hz, const std::vecto
       break;
     }
   return b;
+}
+
+std::string band_text(const SpectrumBand& b) {
+  const auto edge = [](double f) { return std::isnan(f) ? std::string("-") : fixed(f, 2); };
+  return edge(b.low_hz) + "-" + edge(b.high_hz);
 }
 
 PowerSpectrum experiment_pressure_psd() {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "analysis/spectrum.hpp"
@@ -25,6 +26,9 @@ struct SpectrumBand {
 // or unsorted frequencies.
 SpectrumBand half_maximum_band(const std::vector<double>& f_hz, const std::vector<double>& power,
                                double min_hz = 0.0);
+
+// "1.91-2.98" [Hz], an edge outside the data "-".
+std::string band_text(const SpectrumBand& b);
 
 // The experiment's pressure spectrum, parsed from the embedded copy.
 PowerSpectrum experiment_pressure_psd();
