@@ -18,8 +18,8 @@ std::vector<double> steady_part(const Series& s, double step_s) {
   return resample_uniform(clip_to_window(s, kSteadyStart, s.t_s.back()), step_s).value;
 }
 
-// Mean, standard deviation and Welch peak of the steady part v, and the
-// window amplitudes of the whole series s.
+// Mean, standard deviation and Welch peak of the steady part of s, and its
+// amplitudes within the paper's windows of window_s.
 SignalFigures figures(const Series& s, double step_s, double window_s, bool subtract_mean) {
   const std::vector<double> v = steady_part(s, step_s);
   SignalFigures f;
