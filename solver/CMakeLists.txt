@@ -1,12 +1,15 @@
 # solver/: the physics, the time loop, diagnostics, checkpoints. Eigen and
 # OpenMP only, no VTK. One library; the folders are its layers, each
 # including only the layers below it (README, "Architecture"):
-#   util <- laws <- dem, gas <- coupling <- measures <- run;  config feeds run.
+#   util <- laws <- dem, spheres, gas <- coupling <- measures <- run;  config feeds run.
 # Every include names its path from the project root ("solver/gas/grid.hpp").
 add_library(bubblebed_solver STATIC
   dem/cell_list.cpp
   dem/dem.cpp
   dem/neighbour_list.cpp
+  spheres/cell_grid.cpp
+  spheres/sphere_dem.cpp
+  spheres/sphere_neighbour_list.cpp
   gas/block_tridiagonal.cpp
   gas/gas_solver.cpp
   gas/line_tdma.cpp
@@ -17,6 +20,7 @@ add_library(bubblebed_solver STATIC
   coupling/interaction_scheme.cpp
   coupling/decoupled_scheme.cpp
   coupling/disc_overlap.cpp
+  coupling/sphere_overlap.cpp
   coupling/gas_interpolation.cpp
   coupling/grid_porosity.cpp
   coupling/local_porosity.cpp
@@ -39,6 +43,7 @@ add_library(bubblebed_solver STATIC
   run/guards.cpp
   run/module_parameters.cpp
   run/packing.cpp
+  run/sphere_packing.cpp
   run/run_advice.cpp
   run/run_driver.cpp
   run/stop_request.cpp

@@ -3,16 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/coupling/sphere_overlap.hpp"
 #include "solver/util/parallel_for.hpp"
 
 namespace bubblebed {
+namespace {
+
+// The sphere mode's porosity is the slab's own: no transform.
+double slab_porosity(double eps) { return eps; }
+
+}  // namespace
 
 GridPorosity::GridPorosity(const Grid& g, double diameter, double porosity_min,
-                           PorosityTransform to_3d)
+                           PorosityTransform to_3d, double slab_depth)
     : grid_(g),
       radius_(0.5 * diameter),
       porosity_min_(porosity_min),
-      to_3d_(to_3d),
+      slab_depth_(slab_depth),
+      to_3d_(slab_depth > 0.0 ? &slab_porosity : to_3d),
       ax_{0.0, g.dx, g.nx},
       ay_{0.0, g.dy, g.ny},
       solid_(g),
@@ -26,13 +34,18 @@ GridPorosity::GridPorosity(const Grid& g, double diameter, double porosity_min,
 
 void GridPorosity::compute(const Particles& p) {
   const long n = static_cast<long>(p.size());
+  const double *x = p.x.data(), *y = p.y.data(), *vx = p.vx.data(), *vy = p.vy.data();
   shares_.resize(p.size());
-  // the shares of each disc (independent per particle)
+  const bool spheres = slab_depth_ > 0.0;
+  // the shares of each particle (independent per particle)
   parallel_for(n, [&](long begin, long end) {
-    for (long i = begin; i < end; ++i) shares_[i] = disc_shares(radius_, p.x[i], p.y[i], ax_, ay_);
+    for (long i = begin; i < end; ++i)
+      shares_[i] = spheres ? sphere_shares(radius_, x[i], y[i], ax_, ay_)
+                           : disc_shares(radius_, x[i], y[i], ax_, ay_);
   });
-  // deposit area and area-weighted velocity, in particle order
-  const double disc = M_PI * radius_ * radius_;
+  // deposit area (volume) and the velocity weighted by it, in particle order
+  const double whole = spheres ? 4.0 / 3.0 * M_PI * radius_ * radius_ * radius_
+                               : M_PI * radius_ * radius_;
   solid_.fill(0.0);
   up_.fill(0.0);
   vp_.fill(0.0);
@@ -42,13 +55,13 @@ void GridPorosity::compute(const Particles& p) {
     for (int q = 0; q < 4; ++q) {
       if (s.w[q] == 0.0) continue;
       const int k = (s.i0 + (q & 1)) + nx * (s.j0 + (q >> 1));
-      const double a = s.w[q] * disc;
+      const double a = s.w[q] * whole;
       solid_[k] += a;
-      up_[k] += a * p.vx[i];
-      vp_[k] += a * p.vy[i];
+      up_[k] += a * vx[i];
+      vp_[k] += a * vy[i];
     }
   }
-  const double cell = grid_.cell_volume();
+  const double cell = spheres ? grid_.cell_volume() * slab_depth_ : grid_.cell_volume();
   for (std::size_t k = 0; k < solid_.size(); ++k) {
     const double a = solid_[k];
     // (the shares are >= 0, disc_overlap.cpp, so eps_2D <= 1; the floor at 0

@@ -11,6 +11,12 @@
 //   v_p    = sum_i a_i v_i / sum_i a_i   (a_i: particle i's area in the cell),
 //            0 in a cell without particles.
 // eps_g of eqs (7)-(10) is eps_3D.
+//
+// The sphere mode (slab_depth = D > 0, docs/model.md#the-sphere-mode): the
+// particles are the spheres' projections on the gas's plane (x, y, vx, vy);
+// each sphere's volume is split among the columns it crosses by its exact
+// volume over each (sphere_overlap.hpp), and eps = 1 - (solid volume) /
+// (dx dy D) is already the slab's porosity: no transform, the floor only.
 #pragma once
 
 #include <vector>
@@ -25,7 +31,7 @@ namespace bubblebed {
 class GridPorosity {
  public:
   GridPorosity(const Grid& g, double diameter, double porosity_min,
-               PorosityTransform to_3d = &porosity_3d_from_2d);
+               PorosityTransform to_3d = &porosity_3d_from_2d, double slab_depth = 0.0);
 
   void compute(const Particles& p);
 
@@ -33,14 +39,14 @@ class GridPorosity {
   const CellField& area_porosity() const { return eps_2d_; }    // eps_2D
   const CellField& particle_u() const { return up_; }           // m/s
   const CellField& particle_v() const { return vp_; }           // m/s
-  const CellField& solid_area() const { return solid_; }        // m^2 of discs per cell
-  // The cells and fractions of particle i's disc of the last compute().
+  const CellField& solid_area() const { return solid_; }        // m^2 of discs (m^3 of spheres) per cell
+  // The cells and fractions of particle i's disc (sphere) of the last compute().
   const DiscShares& shares(std::size_t i) const { return shares_[i]; }
   const Grid& grid() const { return grid_; }
 
  private:
   Grid grid_;
-  double radius_, porosity_min_;
+  double radius_, porosity_min_, slab_depth_;
   PorosityTransform to_3d_;
   BinAxis ax_, ay_;
   std::vector<DiscShares> shares_;

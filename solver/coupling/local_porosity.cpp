@@ -69,6 +69,7 @@ LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_res
   }
   inv_l_ = 1.0 / l;
   pair_factor_ = quintic_normalisation(l) * M_PI / 6.0 * p.diameter * p.diameter;
+  if (p.layer_depth > 0.0) pair_factor_ *= p.diameter / p.layer_depth;
   // the columns and rows within the support of a wall (mirror_walls)
   wall_cols_ = std::min(static_cast<int>(std::ceil(support / cell_x_)), ncx_);
   wall_rows_ = std::min(static_cast<int>(std::ceil(support / cell_y_)), ncy_);

@@ -56,6 +56,13 @@ struct LocalPorosityParameters {
   // (8 lanes a vector), the positions rounded to float (about 3e-8 m at
   // 0.5 m), the strips' sums added in double: eps_i changes by about 1e-6.
   bool single_precision = false;
+  // The depth over which each particle's volume is spread, m; 0 = d_p, the
+  // discs' layer of eq (1). The sphere mode's spheres fill the gap D between
+  // the plates, and their kernel is this one over their (x, y) with
+  // f_ij = W (pi/6) d^3 / D: the depth average of the slab's solids
+  // fraction, as the gas's cells, dx dy D, average it
+  // (docs/model.md#the-sphere-mode).
+  double layer_depth = 0.0;
 };
 
 class LocalPorosity {

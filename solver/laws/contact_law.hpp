@@ -119,16 +119,18 @@ inline SteppedContactLaw at_step(const SpringDashpot& law, double dt) {
   return {law, dt, 0.5 * dt, law.kn * (1.0 - law.eta_n * h * c), law.eta_n * c, 1.0 / law.kt};
 }
 
+// The normal part alone: F_n over the interval, for 2D and 3D contacts.
+inline double normal_contact_force(const SteppedContactLaw& s, double overlap, double approach) {
+  if (overlap >= s.half_dt * std::fabs(approach))  // in contact for the whole interval
+    return s.kn_eff * overlap + s.eta_eff * approach;
+  const ContactShare share = contact_share(overlap, approach, s.dt);
+  return s.kn_eff * share.overlap + s.eta_eff * approach * share.fraction;
+}
+
 inline ContactForce contact_force(const SteppedContactLaw& s, double overlap, double approach,
                                   double vt, double& xi) {
   const SpringDashpot& law = s.law;
-  double fn;
-  if (overlap >= s.half_dt * std::fabs(approach)) {  // in contact for the whole interval
-    fn = s.kn_eff * overlap + s.eta_eff * approach;
-  } else {
-    const ContactShare share = contact_share(overlap, approach, s.dt);
-    fn = s.kn_eff * share.overlap + s.eta_eff * approach * share.fraction;
-  }
+  const double fn = normal_contact_force(s, overlap, approach);
   if (overlap <= 0.0) {
     xi = 0.0;  // not yet (or no longer) touching: no tangential spring
     return {fn, 0.0};

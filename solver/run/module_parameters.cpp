@@ -23,6 +23,23 @@ DemParameters dem_parameters(const Case& c, const Derived& d) {
           c.plate_friction * c.plate_stress_ratio * c.particle_diameter / c.plate_gap};
 }
 
+}  // namespace
+
+SphereDemParameters sphere_dem_parameters(const Case& c) {
+  const Derived d = derive(c);
+  return {c.particle_diameter,
+          d.mass,
+          d.inertia,
+          c.gravity,
+          {c.domain_width, c.domain_height, c.plate_gap},
+          c.neighbour_skin * c.particle_diameter,
+          d.pair,
+          d.wall,
+          c.rolling_friction};
+}
+
+namespace {
+
 GasParameters gas_parameters(const Case& c) {
   GasParameters g;
   g.density = c.gas_density;

@@ -16,6 +16,7 @@
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/guards.hpp"
 #include "solver/run/packing.hpp"
+#include "solver/spheres/sphere_dem.hpp"
 
 namespace bubblebed {
 
@@ -47,5 +48,9 @@ struct ModuleParameters {
 
 // For a validated Case (Case::validate()).
 ModuleParameters module_parameters(const Case& c);
+
+// The sphere mode's DEM: the slab W x H x plate_gap, the contact laws of
+// derive() (a sphere's mass, as the discs').
+SphereDemParameters sphere_dem_parameters(const Case& c);
 
 }  // namespace bubblebed

@@ -73,25 +73,7 @@ static void cap_speed(Particles& p, double vmax) {
 
 SettleResult settle(const PackingParameters& c, Dem& dem, Particles& p,
                     const std::function<void(const SettleProgress&)>& report) {
-  const double dt = c.dt;
-  const long check_every = 200;
-  const double n = static_cast<double>(p.size());
-  SettleResult res{0.0, 0, 0.0, false};
-  for (;;) {
-    for (long s = 0; s < check_every; ++s) {
-      dem.step(p, dt);
-      if (c.max_speed > 0.0) cap_speed(p, c.max_speed);
-    }
-    res.steps += check_every;
-    res.time = res.steps * dt;
-    res.kinetic_per_particle = dem.kinetic_energy(p) / n;
-    if (report) report({res.time, res.kinetic_per_particle, res.steps});
-    if (res.time >= c.min_time && res.kinetic_per_particle < c.ke_threshold) {
-      res.settled = true;
-      return res;
-    }
-    if (res.time >= c.max_time) return res;
-  }
+  return settle_loop(c, dem, p, cap_speed, report);
 }
 
 }  // namespace bubblebed

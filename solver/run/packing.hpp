@@ -60,4 +60,29 @@ struct SettleResult {
 SettleResult settle(const PackingParameters& c, Dem& dem, Particles& p,
                     const std::function<void(const SettleProgress&)>& report);
 
+// settle()'s loop for any engine and state (the discs', the spheres'):
+// cap(state, max_speed) after each step when max_speed > 0.
+template <class Engine, class State, class Cap>
+SettleResult settle_loop(const PackingParameters& c, Engine& dem, State& p, Cap cap,
+                         const std::function<void(const SettleProgress&)>& report) {
+  const long check_every = 200;
+  const double n = static_cast<double>(p.size());
+  SettleResult res{0.0, 0, 0.0, false};
+  for (;;) {
+    for (long s = 0; s < check_every; ++s) {
+      dem.step(p, c.dt);
+      if (c.max_speed > 0.0) cap(p, c.max_speed);
+    }
+    res.steps += check_every;
+    res.time = res.steps * c.dt;
+    res.kinetic_per_particle = dem.kinetic_energy(p) / n;
+    if (report) report({res.time, res.kinetic_per_particle, res.steps});
+    if (res.time >= c.min_time && res.kinetic_per_particle < c.ke_threshold) {
+      res.settled = true;
+      return res;
+    }
+    if (res.time >= c.max_time) return res;
+  }
+}
+
 }  // namespace bubblebed

@@ -213,3 +213,45 @@ TEST(LocalPorosity, SinglePrecisionIsWithin2e6OfDoubleAndThreadCountIndependent)
   EXPECT_GT(worst, 0.0);  // it is the float path
   std::printf("  3000 random particles: float against double, worst |d eps| = %.1e\n", worst);
 }
+
+// The sphere mode's kernel (layer_depth = D, the plates' gap): a simple
+// cubic lattice of spheres of spacing a = 1.1 d filling a gap of five
+// spacings has the solids fraction (pi/6) (d/a)^3 = 0.3934. Each (x, y) site
+// holds a column of five spheres, so the sum is the square lattice's 2D
+// kernel sum times 5 (pi/6) d^3 / D = (pi/6) d^3 / a, and the 2D sum over a
+// square lattice is 1/a^2 up to the kernel's Fourier transform at the
+// reciprocal lattice vectors (Poisson's summation), 3e-6 of it for a kernel
+// of l = 2.5 d = 2.27 a (measured here against the lattice sum, which the
+// code must give to rounding).
+TEST(LocalPorosity, SpheresBetweenThePlatesSeeTheirLatticesSolidFraction) {
+  const double d = 1.545e-3, a = 1.1 * d, l = 2.5 * d, lambda = 1.0, D = 5.0 * a;
+  const int nx = 40, ny = 40, nz = 5;
+  std::vector<double> x, y;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      for (int k = 0; k < nz; ++k) {
+        x.push_back((i + 0.5) * a);
+        y.push_back((j + 0.5) * a);
+      }
+  LocalPorosityParameters p{nx * a, 2.0 * ny * a, d, l, lambda, 0.01};
+  p.mirror_walls = true;
+  p.layer_depth = D;
+  LocalPorosity lp(p);
+  std::vector<double> eps(x.size());
+  lp.compute(x.data(), y.data(), x.size(), eps.data());
+  const double solids = M_PI / 6.0 * std::pow(d / a, 3);
+  double lattice = 0.0;
+  for (int j = -20; j <= 20; ++j)
+    for (int i = -20; i <= 20; ++i)
+      lattice += nz * kernel_by_pieces(std::hypot(i * a, j * a), l) * M_PI / 6.0 * d * d * d / D;
+  double worst = 0.0;
+  for (int j = 0; j < ny / 2; ++j)  // the lower half, walls and corners included
+    for (int i = 0; i < nx; ++i)
+      worst = std::max(worst, std::abs(1.0 - eps[nz * (i + nx * j)] - lattice));
+  std::printf("  simple cubic spheres a = 1.1 d in a gap of 5 a: solids %.6f, kernel sum %.6f "
+              "(relative %.1e), worst deviation from it %.1e\n", solids, lattice,
+              lattice / solids - 1.0, worst);
+  EXPECT_NEAR(solids, 0.3934, 5e-5);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_NEAR(lattice, solids, 1e-5 * solids);
+}
