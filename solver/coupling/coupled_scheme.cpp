@@ -44,7 +44,7 @@ CoupledScheme::CoupledScheme(const Grid& g, const CouplingParameters& params, st
       vy_axis_y_{0.5 * g.dy, g.dy, g.ny},
       sum_k_x_(g),
       sum_k_y_(g) {
-  for (auto* v : {&drag_coefficient_, &particle_porosity_}) v->reserve(n);
+  particle_porosity_.reserve(n);
   ux_shares_.reserve(n);
   vy_shares_.reserve(n);
 }

@@ -29,7 +29,6 @@ class CoupledScheme : public InteractionScheme {
   // the face control volumes as bins: x-faces and y-faces
   BinAxis ux_axis_x_, ux_axis_y_, vy_axis_x_, vy_axis_y_;
   std::vector<DiscShares> ux_shares_, vy_shares_;  // each disc's shares of them
-  std::vector<double> drag_coefficient_;           // K_i, kg/s
   std::vector<double> particle_porosity_;          // grid porosity at the particle, -
   XFaceField sum_k_x_;                             // sum_i w_if K_i, kg/s
   YFaceField sum_k_y_;

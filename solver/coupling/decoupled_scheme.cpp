@@ -17,7 +17,8 @@ DecoupledScheme::DecoupledScheme(const Grid& g, const CouplingParameters& params
       local_porosity_({g.width, g.height, params.diameter, params.smoothing_length, params.lambda,
                        params.porosity_min,
                        params.kernel_wall_correction == KernelWallCorrection::mirror,
-                       params.kernel_precision == KernelPrecision::single_precision},
+                       params.kernel_precision == KernelPrecision::single_precision,
+                       params.slab_depth},
                       n),
       gas_uc_(g),
       gas_vc_(g) {
@@ -100,12 +101,14 @@ void DecoupledScheme::particle_drag(Particles& p, const GasSolver&, long step) {
   } else {
     local_seconds_ = 0.0;
   }
+  drag_coefficient_.resize(n);
   with_particle_drag(params_.particle_drag, params_.diameter, params_.gas_viscosity,
                      params_.gas_density, [&](const auto& drag) {
     parallel_for(static_cast<long>(n), [&](long begin, long end) {
       for (long i = begin; i < end; ++i) {
         const double sx = ug_[i] - p.vx[i], sy = vg_[i] - p.vy[i];
         const double k = drag(p.local_porosity[i], std::sqrt(sx * sx + sy * sy));
+        drag_coefficient_[i] = k;
         p.drag_x[i] = k * sx;
         p.drag_y[i] = k * sy;
       }

@@ -14,13 +14,14 @@ InteractionScheme::InteractionScheme(const Grid& g, const CouplingParameters& pa
                                      std::size_t n)
     : grid_(g),
       params_(params),
-      grid_porosity_(g, params.diameter, params.porosity_min, params.porosity_transform),
+      grid_porosity_(g, params.diameter, params.porosity_min, params.porosity_transform,
+                     params.slab_depth),
       beta_x_(g),
       vp_x_(g),
       beta_y_(g),
       vp_y_(g),
       volume_(M_PI / 6.0 * params.diameter * params.diameter * params.diameter) {
-  for (auto* v : {&ug_, &vg_, &dpdx_, &dpdy_}) v->reserve(n);
+  for (auto* v : {&ug_, &vg_, &dpdx_, &dpdy_, &drag_coefficient_}) v->reserve(n);
 }
 
 bool InteractionScheme::prepare_local_porosity(const Particles&, long) { return false; }

@@ -46,6 +46,11 @@ struct CouplingParameters {
   GridDragLaw grid_drag = &gidaspow_beta;  // the decoupled scheme's face beta
   ParticleDragLaw particle_drag = ParticleDragLaw::paper;
   PorosityTransform porosity_transform = &porosity_3d_from_2d;
+  // The sphere mode's plate gap D, m; 0 = the discs. With D > 0 the grid
+  // porosity is the spheres' volume in cells dx dy D and the kernel spreads
+  // each sphere's volume over D (docs/model.md#the-sphere-mode); `depth`
+  // is then D too.
+  double slab_depth = 0.0;
 };
 
 // Forces exchanged in the last step, N (x and y).
@@ -86,6 +91,10 @@ class InteractionScheme {
   const XFaceField& particle_u() const { return vp_x_; }
   const YFaceField& particle_v() const { return vp_y_; }
   const MomentumExchange& exchange() const { return exchange_; }
+  // K_i of the last update_particle_forces, the drag over the slip of each
+  // particle, F_d,i = K_i (u - v_i) [kg/s]: the sphere mode's drag across
+  // the gap, where the gas is at rest, is -K_i w_i.
+  const std::vector<double>& drag_coefficients() const { return drag_coefficient_; }
   const CouplingParameters& parameters() const { return params_; }
 
   // Wall time of the last calls, s.
@@ -98,8 +107,9 @@ class InteractionScheme {
   // The scheme's beta_x_, vp_x_, beta_y_, vp_y_ from grid_porosity_ (just
   // computed) and the gas.
   virtual void face_sources(const Particles& p, const GasSolver& gas) = 0;
-  // The drag on each particle (p.drag_x, p.drag_y, p.local_porosity) with
-  // the gas at the particles in ug_, vg_; sets local_seconds_.
+  // The drag on each particle (p.drag_x, p.drag_y, p.local_porosity and
+  // drag_coefficient_) with the gas at the particles in ug_, vg_; sets
+  // local_seconds_.
   virtual void particle_drag(Particles& p, const GasSolver& gas, long step) = 0;
 
   Grid grid_;
@@ -108,6 +118,7 @@ class InteractionScheme {
   XFaceField beta_x_, vp_x_;
   YFaceField beta_y_, vp_y_;
   std::vector<double> ug_, vg_, dpdx_, dpdy_;  // gas at the particles: m/s, Pa/m
+  std::vector<double> drag_coefficient_;       // K_i, kg/s
   double local_seconds_ = 0.0;
 
  private:

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "solver/spheres/sphere_neighbour_list.hpp"
 #include "solver/util/byte_stream.hpp"
 #include "solver/util/checksum.hpp"
 #include "solver/util/durable_file.hpp"
@@ -18,6 +19,11 @@ namespace bubblebed {
 namespace {
 
 constexpr char kMagic[8] = {'B', 'B', 'C', 'K', 'P', 'T', 0, 0};
+// The particles' kind, in the slot after the version.
+constexpr std::uint32_t kDiscs = 0, kSpheres = 1;
+std::string kind_name(std::uint32_t kind) {
+  return kind == kDiscs ? "discs" : kind == kSpheres ? "spheres" : "particles of an unknown kind";
+}
 // The run state after its grid: the same list for writing and reading.
 template <class Stream, class State, class Particles>
 void transfer_run_state(Stream& io, State& s, Particles& p) {
@@ -85,13 +91,15 @@ std::string file_bytes(const std::string& path) {
 }
 
 // The version after the magic; versions 3 (no checksum) and 4 are read.
-unsigned check_version(ByteReader& r, const std::string& path) {
+// kind: the slot after it, the particles' kind (0 discs, 1 spheres).
+unsigned check_version(ByteReader& r, const std::string& path, std::uint32_t* kind = nullptr) {
   char magic[8];
   r.raw(magic, sizeof magic);
   if (std::memcmp(magic, kMagic, sizeof kMagic) != 0)
     throw CheckpointError("checkpoint " + path + ": not a bubblebed checkpoint");
   const auto version = r.get<std::uint32_t>();
-  r.get<std::uint32_t>();  // reserved
+  const auto k = r.get<std::uint32_t>();
+  if (kind) *kind = k;
   if (version != kCheckpointVersion && version != kUncheckedVersion) {
     std::ostringstream msg;
     msg << "checkpoint " << path << " is version " << version << " (written by "
@@ -141,8 +149,14 @@ std::string checked_contents(const std::string& path, unsigned& version) {
 // The header: version, time, step, count, fingerprint (checked against c
 // unless null) and, from version 4, the case text.
 CheckpointHeader read_header(ByteReader& r, const std::string& path, const CheckpointCase* c,
-                             std::int64_t& n, std::string& case_toml) {
-  const unsigned version = check_version(r, path);
+                             std::int64_t& n, std::string& case_toml,
+                             std::uint32_t expected_kind = kDiscs) {
+  std::uint32_t kind = 0;
+  const unsigned version = check_version(r, path, &kind);
+  if (c && kind != expected_kind)
+    throw CheckpointError("checkpoint " + path + " holds " + kind_name(kind) +
+                          ", the case has " + kind_name(expected_kind) +
+                          " (particles); pack again (bubblebed pack)");
   CheckpointHeader h;
   h.time = r.get<double>();
   h.step = r.get<std::int64_t>();
@@ -180,17 +194,36 @@ CheckpointHeader read_particles(ByteReader& r, const std::string& path, const Ch
 
 }  // namespace
 
+namespace {
+
+// The head of a file: magic, version, kind, time, step, count, fingerprint,
+// the case's text.
+void write_head(ByteWriter& w, std::uint32_t kind, const CheckpointCase& c,
+                const CheckpointHeader& h, std::size_t n) {
+  w.raw(kMagic, sizeof kMagic);
+  w.value(static_cast<std::uint32_t>(kCheckpointVersion));
+  w.value(kind);
+  w.value(h.time);
+  w.value(static_cast<std::int64_t>(h.step));
+  w.value(static_cast<std::int64_t>(n));
+  for (double f : c.fingerprint) w.value(f);
+  w.bytes(c.toml);
+}
+
+// The tail: the run state (with the coupling arrays of p) and the CRC; the
+// file written durably.
+void write_tail(ByteWriter& w, const std::string& path, const RunState* run, const Particles& p) {
+  w.bytes(run ? run_state_bytes(*run, p) : std::string());
+  w.value(crc32_of(w.str()));
+  write_file_durably(path, w.str(), "checkpoint");
+}
+
+}  // namespace
+
 void write_checkpoint(const std::string& path, const CheckpointCase& c, const Particles& p,
                       const Dem& dem, const CheckpointHeader& h, const RunState* run) {
   ByteWriter w;
-  w.raw(kMagic, sizeof kMagic);
-  w.value(static_cast<std::uint32_t>(kCheckpointVersion));
-  w.value(static_cast<std::uint32_t>(0));
-  w.value(h.time);
-  w.value(static_cast<std::int64_t>(h.step));
-  w.value(static_cast<std::int64_t>(p.size()));
-  for (double f : c.fingerprint) w.value(f);
-  w.bytes(c.toml);
+  write_head(w, kDiscs, c, h, p.size());
   for (const auto* a : p.double_arrays()) w.raw(a->data(), a->size());
   w.raw(p.id.data(), p.id.size());
   const NeighbourList& nl = dem.neighbours();
@@ -203,18 +236,21 @@ void write_checkpoint(const std::string& path, const CheckpointCase& c, const Pa
     w.value(static_cast<std::int32_t>(nl.partner(k)));
     w.value(nl.history()[k]);
   }
-  w.bytes(run ? run_state_bytes(*run, p) : std::string());
-  w.value(crc32_of(w.str()));
-  write_file_durably(path, w.str(), "checkpoint");
+  write_tail(w, path, run, p);
 }
 
-CheckpointHeader read_checkpoint(const std::string& path, const CheckpointCase& c, Particles& p,
-                                 Dem& dem, RunState* run) {
+namespace {
+
+// A file's checked contents: its head and particles read by `particles`,
+// then the run state into run (with the coupling arrays of p).
+template <class ReadParticles>
+CheckpointHeader read_file(const std::string& path, RunState* run, Particles& p,
+                           ReadParticles particles) {
   try {
     unsigned version = 0;
     const std::string body = checked_contents(path, version);
     ByteReader r(body);
-    const CheckpointHeader h = read_particles(r, path, c, p, dem);
+    const CheckpointHeader h = particles(r);
     const std::string state = read_bytes(r);
     if (!r.at_end())
       throw CheckpointError("checkpoint " + path + ": trailing bytes after the state "
@@ -231,6 +267,67 @@ CheckpointHeader read_checkpoint(const std::string& path, const CheckpointCase& 
   } catch (const TruncatedBytes& e) {
     throw CheckpointError("checkpoint " + path + ": " + e.what());
   }
+}
+
+CheckpointHeader read_spheres(ByteReader& r, const std::string& path, const CheckpointCase& c,
+                              Spheres& s, SphereDem& dem) {
+  std::int64_t n = 0;
+  std::string case_toml;
+  const CheckpointHeader h = read_header(r, path, &c, n, case_toml, kSpheres);
+  if (n < 0 || static_cast<std::size_t>(n) > r.left() / sizeof(double))
+    throw TruncatedBytes("file ends early (truncated?)");
+  s.resize(static_cast<std::size_t>(n));
+  for (auto* a : s.double_arrays()) r.raw(a->data(), a->size());
+  r.raw(s.id.data(), s.id.size());
+  SphereNeighbourList& list = dem.neighbours();
+  list.forget_history();
+  list.build(s.x.data(), s.y.data(), s.z.data(), s.size());
+  dem.set_step_count(h.step);
+  const auto m = r.get<std::int64_t>();
+  for (std::int64_t q = 0; q < m; ++q) {
+    const auto i = r.get<std::int32_t>(), j = r.get<std::int32_t>();
+    double xi[3];
+    for (double& x : xi) x = r.get<double>();
+    if (!list.set_history(i, j, xi))
+      throw CheckpointError("checkpoint " + path + ": contact history of a pair not in contact");
+  }
+  return h;
+}
+
+}  // namespace
+
+CheckpointHeader read_checkpoint(const std::string& path, const CheckpointCase& c, Particles& p,
+                                 Dem& dem, RunState* run) {
+  return read_file(path, run, p, [&](ByteReader& r) { return read_particles(r, path, c, p, dem); });
+}
+
+void write_checkpoint(const std::string& path, const CheckpointCase& c, const Spheres& s,
+                      const SphereDem& dem, const CheckpointHeader& h, const RunState* run,
+                      const Particles& plane) {
+  ByteWriter w;
+  write_head(w, kSpheres, c, h, s.size());
+  for (const auto* a : s.double_arrays()) w.raw(a->data(), a->size());
+  w.raw(s.id.data(), s.id.size());
+  const SphereNeighbourList& list = dem.neighbours();
+  const auto in_contact = [&](std::size_t k) {
+    return list.history(0)[k] != 0.0 || list.history(1)[k] != 0.0 || list.history(2)[k] != 0.0;
+  };
+  std::int64_t m = 0;
+  for (std::size_t k = 0; k < list.pair_count(); ++k) m += in_contact(k);
+  w.value(m);
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    if (!in_contact(k)) continue;
+    w.value(static_cast<std::int32_t>(list.firsts()[k]));
+    w.value(static_cast<std::int32_t>(list.partners()[k]));
+    for (int a = 0; a < 3; ++a) w.value(list.history(a)[k]);
+  }
+  write_tail(w, path, run, plane);
+}
+
+CheckpointHeader read_checkpoint(const std::string& path, const CheckpointCase& c, Spheres& s,
+                                 SphereDem& dem, RunState* run, Particles& plane) {
+  return read_file(path, run, plane,
+                   [&](ByteReader& r) { return read_spheres(r, path, c, s, dem); });
 }
 
 CheckpointInfo read_checkpoint_info(const std::string& path) {

@@ -2,7 +2,7 @@
 // restart continues it bit for bit. One layout, written and read here by
 // one idiom (util/byte_stream.hpp), little-endian, version 4:
 //
-//   char[8] "BBCKPT\0\0", uint32 version, uint32 reserved,
+//   char[8] "BBCKPT\0\0", uint32 version, uint32 kind (0: discs),
 //   double time, int64 step, int64 n,
 //   double[8] fingerprint (diameter, density, width, height, k_n, e, f, count:
 //     the slots of config/case_keys.hpp),
@@ -38,6 +38,8 @@
 #include "solver/dem/particles.hpp"
 #include "solver/gas/gas_solver.hpp"
 #include "solver/gas/grid.hpp"
+#include "solver/spheres/sphere_dem.hpp"
+#include "solver/spheres/spheres.hpp"
 #include "solver/util/errors.hpp"
 
 namespace bubblebed {
@@ -87,6 +89,21 @@ void write_checkpoint(const std::string& path, const CheckpointCase& c, const Pa
 // CheckpointError naming the file and the first difference from c.
 CheckpointHeader read_checkpoint(const std::string& path, const CheckpointCase& c, Particles& p,
                                  Dem& dem, RunState* run = nullptr);
+
+// The sphere mode's spheres (docs/model.md#the-sphere-mode), in the same
+// layout with the kind slot (after the version; 0 for discs) at 1 and the
+// spheres' block in place of the discs': n doubles each of x y z, vx vy vz,
+// wx wy wz, fx fy fz, tx ty tz, fx_ext fy_ext fz_ext and the two components
+// of the history with each of the six walls; n int32 ids; int64 m, then m
+// records {int32 i, int32 j, double xi[3]}. plane: the spheres' particles
+// in the plane, whose coupling arrays (local porosity, drag) a run's state
+// holds, sized by the caller for reading. A checkpoint of the other kind is
+// refused.
+void write_checkpoint(const std::string& path, const CheckpointCase& c, const Spheres& s,
+                      const SphereDem& dem, const CheckpointHeader& h, const RunState* run,
+                      const Particles& plane);
+CheckpointHeader read_checkpoint(const std::string& path, const CheckpointCase& c, Spheres& s,
+                                 SphereDem& dem, RunState* run, Particles& plane);
 
 // The header alone (the file's checksum checked), whatever the case of the
 // caller: time, step and the case the file was written with (its case

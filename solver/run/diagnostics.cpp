@@ -58,8 +58,8 @@ void measure_instant(const Simulation& s, const MeasureParameters& c, Diagnostic
   row.bed_height_p99 = bed_height_percentile(p, r, 0.99, scratch);
   row.bed_height_profile =
       bed_height_profile(s.grid(), s.coupling().grid_porosity().area_porosity());
-  row.kinetic_energy = s.dem().kinetic_energy(p);
-  row.max_overlap = s.dem().max_overlap(p) / s.dem().diameter();
+  row.kinetic_energy = s.kinetic_energy();
+  row.max_overlap = s.max_overlap() / s.dem().diameter();
   row.bubble_area =
       bubble_area(s.grid(), s.coupling().porosity(), c.bubble_porosity, row.bed_height_p99);
   row.circulation = circulation_index(p, s.grid().width);

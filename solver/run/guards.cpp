@@ -6,7 +6,7 @@
 
 namespace bubblebed {
 
-std::string guard_failure(const GuardLimits& limits, const Particles& p, const Dem& dem,
+std::string guard_failure(const GuardLimits& limits, const Particles& p, double max_overlap,
                           const GasSolver& gas, const GasStepReport& report) {
   if (!report.converged) {
     std::ostringstream m;
@@ -55,7 +55,7 @@ std::string guard_failure(const GuardLimits& limits, const Particles& p, const D
       return m.str();
     }
   }
-  const double overlap = dem.max_overlap(p) / limits.particle_diameter;
+  const double overlap = max_overlap / limits.particle_diameter;
   if (!(overlap <= kMaxOverlapFraction)) {
     std::ostringstream m;
     m << "particle overlap " << 100.0 * overlap << "% of d_p above " << 100 * kMaxOverlapFraction

@@ -8,7 +8,6 @@
 
 #include <string>
 
-#include "solver/dem/dem.hpp"
 #include "solver/dem/particles.hpp"
 #include "solver/gas/gas_solver.hpp"
 
@@ -28,8 +27,8 @@ struct GuardLimits {
 };
 
 // What tripped, naming the quantity and where ("" if nothing did; no
-// allocation then).
-std::string guard_failure(const GuardLimits& limits, const Particles& p, const Dem& dem,
+// allocation then). max_overlap: the largest overlap of pairs and walls, m.
+std::string guard_failure(const GuardLimits& limits, const Particles& p, double max_overlap,
                           const GasSolver& gas, const GasStepReport& report);
 
 }  // namespace bubblebed

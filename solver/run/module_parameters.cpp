@@ -120,7 +120,8 @@ ModuleParameters module_parameters(const Case& c) {
           packing_parameters(c, d),
           {c.probe_height, c.bubble_porosity, c.emulsion_porosity},
           guard_limits(c, d),
-          checkpoint_case(c)};
+          checkpoint_case(c),
+          sphere_dem_parameters(c)};
 }
 
 }  // namespace bubblebed

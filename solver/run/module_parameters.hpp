@@ -43,6 +43,7 @@ struct ModuleParameters {
   MeasureParameters measures;
   GuardLimits guards;
   CheckpointCase checkpoint;     // the case's text and fingerprint
+  SphereDemParameters spheres;   // the sphere mode's DEM (docs/model.md#the-sphere-mode)
   Grid grid() const { return Grid(bed.grid_nx, bed.grid_ny, bed.width, bed.height); }
 };
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "solver/coupling/interaction_schemes.hpp"
+#include "solver/coupling/sphere_projection.hpp"
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/fluidization_curve.hpp"
 #include "solver/run/guards.hpp"
@@ -27,6 +28,37 @@ Simulation::Simulation(const ModuleParameters& m, Particles packed)
       dem_(m.dem, particles_.size()),
       gas_(grid_, m.gas),
       coupling_(make_interaction_scheme(grid_, m.coupling, particles_.size())) {
+  start(m);
+}
+
+namespace {
+// The coupling of the spheres between plates D apart: cells dx dy D.
+CouplingParameters in_slab(CouplingParameters p, double plate_gap) {
+  p.slab_depth = p.depth = plate_gap;
+  return p;
+}
+}  // namespace
+
+Simulation::Simulation(const ModuleParameters& m, Spheres packed)
+    : cfd_dt_(m.cfd_dt),
+      step_order_(StepOrder::sequential),
+      dem_substeps_(m.derived.dem_substeps),
+      dem_substep_(m.derived.dem_substep),
+      guards_(m.guards),
+      checkpoint_(m.checkpoint),
+      grid_(m.grid()),
+      spheres_(std::move(packed)),
+      sphere_dem_(std::make_unique<SphereDem>(m.spheres, spheres_.size())),
+      dem_(m.dem, 0),
+      gas_(grid_, m.gas),
+      coupling_(make_interaction_scheme(grid_, in_slab(m.coupling, m.spheres.box.depth),
+                                        spheres_.size())) {
+  project_onto_plane(spheres_, particles_);
+  start(m);
+}
+
+// The gas at rest over the bed, the forces of the first step.
+void Simulation::start(const ModuleParameters& m) {
   for (auto* v : particles_.coupling_arrays()) v->assign(particles_.size(), 0.0);
   gas_.set_hydrostatic_pressure();
   // a plenum starts settled under the bed: its weight and the plate's drop
@@ -36,12 +68,36 @@ Simulation::Simulation(const ModuleParameters& m, Particles packed)
   // the state at t = 0: the bed's porosity and the forces of the first step
   coupling_->update_gas_sources(particles_, gas_);
   eps_previous_ = coupling_->porosity();
-  coupling_->update_particle_forces(particles_, gas_, 0);
+  update_particle_forces(0);
   if (step_order_ == StepOrder::overlapped) {
     dem_.sort_by_caller();
     for (auto* v : {&at_start_.x, &at_start_.y, &at_start_.vx, &at_start_.vy})
       v->reserve(particles_.size());
   }
+}
+
+void Simulation::move_particles() {
+  if (!sphere_dem_) {
+    for (int s = 0; s < dem_substeps_; ++s) dem_.step(particles_, dem_substep_);
+    return;
+  }
+  for (int s = 0; s < dem_substeps_; ++s) sphere_dem_->step(spheres_, dem_substep_);
+  project_onto_plane(spheres_, particles_);
+}
+
+// Eqs (1)-(5), (12): the gas's forces on the particles for the next step
+// (`step` counts CFD steps), to the spheres too in the sphere mode.
+void Simulation::update_particle_forces(long step) {
+  coupling_->update_particle_forces(particles_, gas_, step);
+  if (sphere_dem_) take_gas_forces(particles_, coupling_->drag_coefficients(), spheres_);
+}
+
+double Simulation::kinetic_energy() const {
+  return sphere_dem_ ? sphere_dem_->kinetic_energy(spheres_) : dem_.kinetic_energy(particles_);
+}
+
+double Simulation::max_overlap() const {
+  return sphere_dem_ ? sphere_dem_->max_overlap(spheres_) : dem_.max_overlap(particles_);
 }
 
 void Simulation::step() {
@@ -52,7 +108,7 @@ void Simulation::step() {
   }
   eps_previous_ = coupling_->porosity();
   ++steps_;
-  const std::string failure = guard_failure(guards_, particles_, dem_, gas_, gas_report_);
+  const std::string failure = guard_failure(guards_, particles_, max_overlap(), gas_, gas_report_);
   if (!failure.empty()) fail(failure);
 }
 
@@ -67,7 +123,7 @@ GasStepInput Simulation::gas_input() const {
 void Simulation::step_sequential() {
   Stopwatch clock;
   // eqs (12)-(13): the DEM substeps with the gas forces held
-  for (int s = 0; s < dem_substeps_; ++s) dem_.step(particles_, dem_substep_);
+  move_particles();
   const double dem_seconds = clock.lap();
   // eqs (6)-(8), (11): grid porosity, beta and v_p on the faces
   coupling_->update_gas_sources(particles_, gas_);
@@ -97,7 +153,7 @@ void Simulation::step_sequential() {
   }
   const double gas_phase_seconds = clock.lap();
   // eqs (1)-(5), (12): the forces on the particles for the next step
-  coupling_->update_particle_forces(particles_, gas_, steps_ + 1);
+  update_particle_forces(steps_ + 1);
   const double forces_seconds = clock.seconds();
   times_.dem = dem_seconds;
   times_.gas = gas_seconds;
@@ -190,12 +246,21 @@ void Simulation::fail(const std::string& what) const {
 // the particles goes through RunState.
 void Simulation::save(const std::string& path) const {
   const RunState run{grid_.nx, grid_.ny, steps_, eps_previous_, gas_.state()};
-  write_checkpoint(path, checkpoint_, particles_, dem_, {time(), dem_.step_count()}, &run);
+  if (sphere_dem_)
+    write_checkpoint(path, checkpoint_, spheres_, *sphere_dem_,
+                     {time(), sphere_dem_->step_count()}, &run, particles_);
+  else
+    write_checkpoint(path, checkpoint_, particles_, dem_, {time(), dem_.step_count()}, &run);
 }
 
 void Simulation::load(const std::string& path) {
   RunState run{grid_.nx, grid_.ny, 0, eps_previous_, gas_.state()};
-  read_checkpoint(path, checkpoint_, particles_, dem_, &run);
+  if (sphere_dem_) {
+    read_checkpoint(path, checkpoint_, spheres_, *sphere_dem_, &run, particles_);
+    project_onto_plane(spheres_, particles_);
+  } else {
+    read_checkpoint(path, checkpoint_, particles_, dem_, &run);
+  }
   steps_ = run.steps;
   eps_previous_ = run.eps_previous;
   gas_.restore(run.gas);  // the gas sources are recomputed by the next step from this state

@@ -20,6 +20,11 @@
 // time history, the porosity of the last step for d eps/dt, the local
 // porosity) is saved by save()/load(), so that a restart continues the run
 // bit for bit.
+// The sphere mode (docs/model.md#the-sphere-mode): made from spheres, the
+// Simulation steps them by their own DEM and gives the gas, the interaction
+// and the measures their projection onto the plane, particles(); the gas's
+// forces go back to the spheres (coupling/sphere_projection.hpp). Its steps
+// are sequential whatever step_order says.
 #pragma once
 
 #include <exception>
@@ -32,6 +37,8 @@
 #include "solver/gas/gas_solver.hpp"
 #include "solver/gas/grid.hpp"
 #include "solver/run/module_parameters.hpp"
+#include "solver/spheres/sphere_dem.hpp"
+#include "solver/spheres/spheres.hpp"
 
 namespace bubblebed {
 
@@ -60,6 +67,8 @@ class Simulation {
  public:
   // `packed`: the particles at rest (a packing).
   Simulation(const ModuleParameters& m, Particles packed);
+  // `packed`: the spheres at rest between the plates (the sphere mode).
+  Simulation(const ModuleParameters& m, Spheres packed);
 
   // One CFD step. Throws StabilityError when a guard trips (the state is
   // then that of the failed step: do not save it).
@@ -70,7 +79,12 @@ class Simulation {
   double cfd_dt() const { return cfd_dt_; }  // s
 
   const Grid& grid() const { return grid_; }
+  // The discs, or the spheres' projection onto the plane.
   const Particles& particles() const { return particles_; }
+  // The spheres of the sphere mode; nullptr for discs.
+  const Spheres* spheres() const { return sphere_dem_ ? &spheres_ : nullptr; }
+  double kinetic_energy() const;  // J, translation + rotation
+  double max_overlap() const;     // m, of pairs and walls
   const Dem& dem() const { return dem_; }
   const GasSolver& gas() const { return gas_; }
   const InteractionScheme& coupling() const { return *coupling_; }
@@ -97,6 +111,9 @@ class Simulation {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  void start(const ModuleParameters& m);
+  void move_particles();  // the DEM substeps of one CFD step
+  void update_particle_forces(long step);
   void step_sequential();
   void step_overlapped();
   GasStepInput gas_input() const;
@@ -117,6 +134,8 @@ class Simulation {
   GuardLimits guards_;
   CheckpointCase checkpoint_;
   Grid grid_;
+  Spheres spheres_;                         // the sphere mode's, else empty
+  std::unique_ptr<SphereDem> sphere_dem_;  // the sphere mode's, else null
   Particles particles_;
   Dem dem_;
   GasSolver gas_;

@@ -56,6 +56,9 @@ class SphereDem {
 
   double radius() const { return radius_; }
   const SphereNeighbourList& neighbours() const { return list_; }
+  // For a checkpoint's reader: the list built from the loaded spheres, their
+  // pairs' histories set.
+  SphereNeighbourList& neighbours() { return list_; }
 
   // Diagnostics, on demand.
   double kinetic_energy(const Spheres& s) const;    // J, translation + rotation

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace bubblebed {
@@ -26,13 +27,9 @@ struct Spheres {
   std::size_t size() const { return x.size(); }
 
   static constexpr std::size_t kDoubleArrays = 18 + 12;
-  std::array<std::vector<double>*, kDoubleArrays> double_arrays() {
-    std::array<std::vector<double>*, kDoubleArrays> a = {&x,  &y,  &z,  &vx,     &vy,     &vz,
-                                                         &wx, &wy, &wz, &fx,     &fy,     &fz,
-                                                         &tx, &ty, &tz, &fx_ext, &fy_ext, &fz_ext};
-    for (int w = 0; w < 6; ++w)
-      for (int c = 0; c < 2; ++c) a[18 + 2 * w + c] = &xi_wall[w][c];
-    return a;
+  std::array<std::vector<double>*, kDoubleArrays> double_arrays() { return arrays_of(*this); }
+  std::array<const std::vector<double>*, kDoubleArrays> double_arrays() const {
+    return arrays_of(*this);
   }
 
   void resize(std::size_t n) {
@@ -52,6 +49,17 @@ struct Spheres {
     iscratch.resize(n);
     for (std::size_t k = 0; k < n; ++k) iscratch[k] = id[order[k]];
     id.swap(iscratch);
+  }
+
+ private:
+  template <class Self, class Array = decltype(&std::declval<Self&>().x)>
+  static std::array<Array, kDoubleArrays> arrays_of(Self& s) {
+    std::array<Array, kDoubleArrays> a = {&s.x,  &s.y,  &s.z,  &s.vx,     &s.vy,     &s.vz,
+                                          &s.wx, &s.wy, &s.wz, &s.fx,     &s.fy,     &s.fz,
+                                          &s.tx, &s.ty, &s.tz, &s.fx_ext, &s.fy_ext, &s.fz_ext};
+    for (int w = 0; w < 6; ++w)
+      for (int c = 0; c < 2; ++c) a[18 + 2 * w + c] = &s.xi_wall[w][c];
+    return a;
   }
 };
 
