@@ -12,7 +12,7 @@ namespace bubblebed::render {
 
 struct ParticleData {
   double time = 0.0, diameter = 0.0, width = 0.0, height = 0.0;
-  std::vector<double> x, y, vx, vy, omega, local_porosity, drag_x, drag_y;
+  std::vector<double> x, y, z, vx, vy, vz, omega, local_porosity, drag_x, drag_y;
   std::vector<int> id, contacts;
   ParticleFrame frame() const;
 };

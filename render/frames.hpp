@@ -27,6 +27,9 @@ struct ParticleFrame {
   const double* drag_y = nullptr;          // gas force on the particle [N]
   const int* id = nullptr;                 // the particle's permanent id
   const int* contacts = nullptr;           // number of contacts [-]
+  // The sphere mode's (docs/model.md#the-sphere-mode); null for discs (0).
+  const double* z = nullptr;   // centre across the gap, from the back plate [m]
+  const double* vz = nullptr;  // velocity across the gap [m/s]
 };
 
 // Cell-centred fields of the nx x ny grid over [0, nx dx] x [0, ny dy];

@@ -101,6 +101,8 @@ ParticleFrame ParticleData::frame() const {
   f.n = x.size();
   f.x = or_null(x);
   f.y = or_null(y);
+  f.z = or_null(z);
+  f.vz = or_null(vz);
   view_arrays(kParticleArrays, *this, f);
   f.id = or_null(id);
   f.contacts = or_null(contacts);
@@ -119,6 +121,8 @@ ParticleData owning(const ParticleFrame& f) {
   copy_bed(f, d);
   d.x = copy_of(f.x, f.n);
   d.y = copy_of(f.y, f.n);
+  d.z = copy_of(f.z, f.n);
+  d.vz = copy_of(f.vz, f.n);
   own_arrays(kParticleArrays, f, f.n, d);
   d.id = copy_of(f.id, f.n);
   d.contacts = copy_of(f.contacts, f.n);

@@ -104,8 +104,11 @@ void ParticlePanel::update(const ParticleFrame& f) {
     if (f.y[i] > top) continue;
     xyz[3 * shown + 0] = static_cast<float>(f.x[i]);
     xyz[3 * shown + 1] = static_cast<float>(f.y[i]);
-    xyz[3 * shown + 2] = 0.0f;
-    value[shown] = static_cast<float>(by_speed ? std::hypot(f.vx[i], f.vy[i]) : f.local_porosity[i]);
+    // the spheres nearer the front plate (larger z, the camera's side) drawn over those behind
+    xyz[3 * shown + 2] = f.z ? static_cast<float>(f.z[i]) : 0.0f;
+    const double speed = f.vz ? std::sqrt(f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + f.vz[i] * f.vz[i])
+                              : std::hypot(f.vx[i], f.vy[i]);
+    value[shown] = static_cast<float>(by_speed ? speed : f.local_porosity[i]);
     ++shown;
   }
   points_->Modified();

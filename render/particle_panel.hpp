@@ -4,7 +4,9 @@
 // fragment shader keeps the unit disc (radius = d/2 in world units), so a
 // frame is one draw call of n small triangles; colours come from a fixed
 // viridis table of the speed |v| [m/s] or the local porosity [-]; the
-// panel's title says which.
+// panel's title says which. The sphere mode's spheres (a frame with z) are
+// drawn as the camera in front of the front plate sees them: a sphere nearer
+// the front covers those behind it.
 #pragma once
 
 #include <string>

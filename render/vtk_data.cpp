@@ -97,7 +97,7 @@ vtkSmartPointer<vtkUnstructuredGrid> particles_to_vtk(const ParticleFrame& f) {
   for (vtkIdType i = 0; i < n; ++i) {
     xyz[3 * i + 0] = static_cast<float>(f.x[i]);
     xyz[3 * i + 1] = static_cast<float>(f.y[i]);
-    xyz[3 * i + 2] = 0.0f;
+    xyz[3 * i + 2] = f.z ? static_cast<float>(f.z[i]) : 0.0f;
   }
   // One vertex cell per particle: offsets 0..n, connectivity 0..n-1.
   vtkNew<vtkIdTypeArray> offsets, connectivity;
@@ -123,6 +123,9 @@ vtkSmartPointer<vtkUnstructuredGrid> particles_to_vtk(const ParticleFrame& f) {
     pd->AddArray(d);
   }
   add_arrays(kParticleArrays, f, n, pd);
+  if (f.vz)
+    if (auto* v = vtkFloatArray::SafeDownCast(pd->GetArray("velocity")))
+      for (vtkIdType i = 0; i < n; ++i) v->SetComponent(i, 2, f.vz[i]);
   if (f.contacts) pd->AddArray(integers(kContactsField, f.contacts, n));
   return grid;
 }

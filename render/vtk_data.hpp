@@ -1,7 +1,7 @@
 // render/vtk_data.hpp: solver state -> VTK data sets, for files and ParaView.
 //
-// Particles become a vtkUnstructuredGrid of vertex cells at (x, y, 0) with
-// point data; fields a vtkImageData of nx x ny cells (origin 0, spacing
+// Particles become a vtkUnstructuredGrid of vertex cells at (x, y, z) with
+// point data (z = 0 and the velocity's third component 0 for discs); fields a vtkImageData of nx x ny cells (origin 0, spacing
 // dx, dy) with cell data. Only the fields given (non-null) are copied.
 // Values are stored as 32-bit floats (ids and counts as 32-bit ints):
 // float precision is what the series promise.

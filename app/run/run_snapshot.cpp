@@ -46,6 +46,10 @@ render::ParticleData copy_particles(const Simulation& s, const render::OutputSel
     f.vx = p.vx.data();
     f.vy = p.vy.data();
   }
+  if (const Spheres* spheres = s.spheres()) {  // across the gap, from the back plate
+    f.z = spheres->z.data();
+    if (f.vx) f.vz = spheres->vz.data();
+  }
   if (want("angular_velocity")) f.omega = p.omega.data();
   if (want("local_porosity") || need.local_porosity) f.local_porosity = p.local_porosity.data();
   if (want("drag")) {
@@ -53,7 +57,7 @@ render::ParticleData copy_particles(const Simulation& s, const render::OutputSel
     f.drag_y = p.drag_y.data();
   }
   std::vector<int> contacts;
-  if (want(render::kContactsField)) {
+  if (want(render::kContactsField) && !s.spheres()) {  // the discs' contact count
     s.dem().contacts_per_particle(p, contacts);
     f.contacts = contacts.data();
   }

@@ -89,6 +89,38 @@ TEST(Scenes, ParticlesHaveTheirColourAtTheirPixelsAndBackgroundElsewhere) {
   }
 }
 
+// Two spheres of 6 mm whose discs overlap by half a diameter: the one nearer
+// the front plate (larger z) covers the other where they overlap, whichever
+// is stored first.
+TEST(Scenes, ASphereNearerTheFrontPlateCoversTheOneBehind) {
+  const auto dir = fresh_dir("scenes_spheres");
+  SceneOptions o;  // speed 0..1 m/s: still is viridis 0, fast viridis 1
+  SceneRenderer renderer(Scene::particles, o, kW, kH);
+  for (int order = 0; order < 2; ++order) {
+    // sphere 0 at rest at the back, sphere 1 fast at the front
+    std::vector<double> x = {0.045, 0.048}, y = {0.2, 0.2}, z = {0.002, 0.006};
+    std::vector<double> vx = {0.0, 0.0}, vy = {0.0, 0.0}, vz = {0.0, 2.0};
+    if (order == 1)
+      for (auto* v : {&x, &y, &z, &vx, &vy, &vz}) std::swap((*v)[0], (*v)[1]);
+    ParticleFrame f{0.5, 2, 6e-3, kW, kH, x.data(), y.data(), vx.data(), vy.data()};
+    f.z = z.data();
+    f.vz = vz.data();
+    const std::string path = (dir / ("two_spheres_" + std::to_string(order) + ".png")).string();
+    renderer.render_png(&f, nullptr, path);
+    int w = 0, h = 0;
+    const std::vector<std::uint8_t> rgb = read_png(path, w, h);
+    const MeasuredBed bed = measure_bed(rgb, w, h, h / 2);
+    const double ppm = bed.pixels_per_metre(kH);
+    const int row = h - 1 - static_cast<int>(bed.floor + 0.2 * ppm);
+    const auto at = [&](double xm) {
+      return pixel(rgb, w, static_cast<int>(bed.left + xm * ppm), row);
+    };
+    EXPECT_TRUE(near(at(0.0465), kViridis1, 6)) << "the overlap, order " << order;
+    EXPECT_TRUE(near(at(0.0425), kViridis0, 6)) << "the back sphere's own part, order " << order;
+    EXPECT_TRUE(near(at(0.0505), kViridis1, 6)) << "the front sphere's own part, order " << order;
+  }
+}
+
 TEST(Scenes, BubbleOutlineLiesAtTheBubbleRadius) {
   const auto dir = fresh_dir("scenes_bubble");
   // 1 mm cells (about 1.3 px); eps = 0.95 inside R = 20 mm of (45, 150) mm, 0.45 outside.

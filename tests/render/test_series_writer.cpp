@@ -169,6 +169,34 @@ TEST(SeriesWriter, ParticlesReadBackByVtkEqualToFloatPrecision) {
   EXPECT_EQ(array_of(g->GetFieldData(), "TimeValue")->GetComponent(0, 0), 0.25);
 }
 
+TEST(SeriesWriter, SpheresAreWrittenAtTheirPlaceAcrossTheGap) {
+  const fs::path dir = bubblebed::render::test::fresh_dir("series_spheres");
+  const Particles p(200);
+  std::vector<double> z(200), vz(200);
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    z[i] = 0.008 * (i + 0.5) / 200.0;
+    vz[i] = 0.01 * (static_cast<double>(i % 11) - 5.0);
+  }
+  ParticleFrame f = p.frame(0.5);
+  f.z = z.data();
+  f.vz = vz.data();
+  SeriesWriter writer(dir.string(), "particles");
+  vtkNew<vtkXMLUnstructuredGridReader> reader;
+  reader->SetFileName(writer.write(f).c_str());
+  reader->Update();
+  vtkUnstructuredGrid* g = reader->GetOutput();
+  ASSERT_EQ(g->GetNumberOfPoints(), 200);
+  vtkDataArray* velocity = array_of(g->GetPointData(), "velocity");
+  for (vtkIdType i = 0; i < 200; ++i) {
+    double xyz[3];
+    g->GetPoint(i, xyz);
+    EXPECT_EQ(xyz[0], static_cast<float>(p.x[i]));
+    EXPECT_EQ(xyz[2], static_cast<float>(z[i]));
+    EXPECT_EQ(velocity->GetComponent(i, 1), static_cast<float>(p.vy[i]));
+    EXPECT_EQ(velocity->GetComponent(i, 2), static_cast<float>(vz[i]));
+  }
+}
+
 TEST(SeriesWriter, OnlySelectedParticleFieldsAreWritten) {
   const fs::path dir = bubblebed::render::test::fresh_dir("series_selected");
   const Particles p(10);
