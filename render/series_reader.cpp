@@ -100,16 +100,24 @@ ParticleData load_particles(const std::string& vtu_path) {
   const vtkIdType n = grid->GetNumberOfPoints();
   d.x.resize(n);
   d.y.resize(n);
+  std::vector<double> z(n);
+  bool across_the_gap = false;  // spheres: some z off the plane
   for (vtkIdType i = 0; i < n; ++i) {
     double p[3];
     grid->GetPoint(i, p);
     d.x[i] = p[0];
     d.y[i] = p[1];
+    z[i] = p[2];
+    across_the_gap = across_the_gap || p[2] != 0.0;
   }
   vtkPointData* pd = grid->GetPointData();
   const std::vector<double> diameter = column(pd, "diameter");
   d.diameter = diameter.empty() ? 0.0 : diameter[0];
   read_arrays(kParticleArrays, pd, d);
+  if (across_the_gap) {
+    d.z = std::move(z);
+    if (!d.vx.empty()) d.vz = column(pd, "velocity", 2);
+  }
   d.id = int_column(pd, "id");
   d.contacts = int_column(pd, kContactsField);
   return d;

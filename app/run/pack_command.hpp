@@ -7,6 +7,8 @@
 #include "solver/config/case.hpp"
 #include "solver/dem/dem.hpp"
 #include "solver/dem/particles.hpp"
+#include "solver/spheres/sphere_dem.hpp"
+#include "solver/spheres/spheres.hpp"
 #include "solver/run/module_parameters.hpp"
 
 namespace bubblebed {
@@ -25,7 +27,11 @@ void note_packing_steps(const Case& c, std::ostream& out);
 
 // Loads c.pack_file into p and dem, packing first if the file is absent;
 // refuses a file packed with another case (refuse_another_packing).
+// The discs' only: a case of spheres is refused, naming the key.
 void load_or_pack(const Case& c, const ModuleParameters& m, Particles& p, Dem& dem,
+                  std::ostream& out, std::ostream& err);
+// The sphere mode's (particles = "spheres").
+void load_or_pack(const Case& c, const ModuleParameters& m, Spheres& s, SphereDem& dem,
                   std::ostream& out, std::ostream& err);
 
 class PackCommand : public Command {

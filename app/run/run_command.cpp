@@ -44,16 +44,32 @@ struct RunFiles {
         checkpoint((dir / "checkpoint.bbck").string()) {}
 };
 
-// Particles to start from: the run's checkpoint (restart) or the packing.
-Particles initial_particles(const Case& c, const ModuleParameters& m, bool restart,
-                            const std::string& checkpoint, std::ostream& out, std::ostream& err) {
-  Particles p;
-  Dem dem(m.dem, static_cast<std::size_t>(c.particle_count));
+// The bed to start from, discs or spheres (the other empty).
+struct StartBed {
+  Particles discs;
+  Spheres spheres;
+};
+
+// The bed to start from: the run's checkpoint (restart) or the packing.
+StartBed initial_bed(const Case& c, const ModuleParameters& m, bool restart,
+                     const std::string& checkpoint, std::ostream& out, std::ostream& err) {
+  StartBed b;
+  const auto n = static_cast<std::size_t>(c.particle_count);
+  if (m.particles == ParticleKind::spheres) {
+    SphereDem dem(m.spheres, n);
+    Particles plane;
+    if (restart)
+      read_checkpoint(checkpoint, m.checkpoint, b.spheres, dem, nullptr, plane);
+    else
+      load_or_pack(c, m, b.spheres, dem, out, err);
+    return b;
+  }
+  Dem dem(m.dem, n);
   if (restart)
-    read_checkpoint(checkpoint, m.checkpoint, p, dem);
+    read_checkpoint(checkpoint, m.checkpoint, b.discs, dem);
   else
-    load_or_pack(c, m, p, dem, out, err);
-  return p;
+    load_or_pack(c, m, b.discs, dem, out, err);
+  return b;
 }
 
 void write_summary(const Case& c, const RunResult& r, double resident_start_mib,
@@ -249,8 +265,13 @@ void say_next_steps(const RunFiles& f, const std::vector<std::string>& movies, s
 
 // The time loop with its observers, to end_time or a stop.
 ExitCode run_loop(const Case& c, const RunFiles& f, const ModuleParameters& m, bool restart,
-                  bool live, Particles start, std::ostream& out, std::ostream& err) {
-  Simulation sim(m, std::move(start));
+                  bool live, StartBed start, std::ostream& out, std::ostream& err) {
+  std::optional<Simulation> made;
+  if (m.particles == ParticleKind::spheres)
+    made.emplace(m, std::move(start.spheres));
+  else
+    made.emplace(m, std::move(start.discs));
+  Simulation& sim = *made;
   if (restart) {
     sim.load(f.checkpoint);
     out << "run: continuing from " << f.checkpoint << " at t = " << sim.time() << " s\n";
@@ -323,20 +344,20 @@ ExitCode run_command(const Case& c, RunStart start, std::ostream& out, std::ostr
                    ": wait for that run to end, or choose another --run_dir");
   bool restart = false;
   std::optional<ModuleParameters> m;
-  Particles particles;
+  StartBed bed;
   try {  // refused or failed before the run: a run_dir made for it is removed, lock and all
     if (const auto done = settle_start(c, f, start, out, err)) return *done;  // --resume: settled
     restart = is_restart(start);
     if (!restart && fs::exists(c.pack_file)) refuse_another_packing(c);
     m.emplace(module_parameters(c));
     report_start(c, *m, out);
-    particles = initial_particles(c, *m, restart, f.checkpoint, out, err);  // packs if need be
+    bed = initial_bed(c, *m, restart, f.checkpoint, out, err);  // packs if need be
     prepare_run_dir(c, f, start, live);
   } catch (...) {
     if (new_dir) fs::remove_all(f.dir);
     throw;
   }
-  return run_loop(c, f, *m, restart, live, std::move(particles), out, err);
+  return run_loop(c, f, *m, restart, live, std::move(bed), out, err);
 }
 
 CLI::App* RunCommand::add_to(CLI::App& app, Case& c) {

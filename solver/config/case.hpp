@@ -34,6 +34,7 @@ struct Case {
   double gravity = 9.81;         // m/s2, acting in -y
 
   // [particles]
+  std::string particles = "discs";       // discs (the paper's) or spheres between the plates
   int particle_count = 4080;             // -
   double particle_diameter = 1.545e-3;   // m
   double particle_density = 1150.0;      // kg/m3

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "solver/config/particle_kind.hpp"
 #include "solver/config/step_order.hpp"
 #include "solver/coupling/drag_laws.hpp"
 #include "solver/coupling/interaction_schemes.hpp"
@@ -57,7 +58,7 @@ constexpr InReports shown = InReports::shown, hidden = InReports::hidden;
 
 const std::vector<SectionFacts> kSections = {
     {bed, "bed", "the bed: a 2D box of one particle layer, the distributor at y = 0"},
-    {particles, "particles", "the particles: equal spheres moving in the plane"},
+    {particles, "particles", "the particles: equal discs moving in the plane, or equal spheres between the plates"},
     {contact, "contact",
      "the contact law: linear spring-dashpot normal force, Cundall-Strack tangential spring "
      "with Coulomb's limit, and what a one-layer model of a pseudo-2D bed lacks (off by default)"},
@@ -85,8 +86,16 @@ const std::vector<CaseKey> kKeys = {
     {"gravity", &Case::gravity, bed, "m/s2", non_negative(), changes, fixed, hidden,
      "gravitational acceleration, in -y", "", -1},
     // [particles]
+    {"particles", &Case::particles, particles, "", one_of<kParticleKinds>(), changes, fixed, shown,
+     "what the particles are",
+     "discs, the paper's: a monolayer of discs moving in the plane, the gas domain_depth deep; "
+     "spheres: the experiment's bed, spheres with six degrees of freedom between the front and "
+     "back plates plate_gap apart, the gas plate_gap deep (docs/model.md#the-sphere-mode)",
+     -1},
     {"particle_count", &Case::particle_count, particles, "-",
-     in_code(">= 1, at most as many as fit the bed at an area fraction of 0.5"), changes, fixed,
+     in_code(">= 1, at most as many as fit the bed at an area fraction of 0.5 (discs) or the "
+             "slab at a volume fraction of 0.3 (spheres)"),
+     changes, fixed,
      shown, "number of particles N", "", 7},
     {"particle_diameter", &Case::particle_diameter, particles, "m", positive(), changes, fixed,
      hidden, "particle diameter d_p", "", 0},

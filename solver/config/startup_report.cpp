@@ -21,12 +21,15 @@ void report_derived(const Case& c, const Derived& d, std::ostream& out) {
 
 void report_grid(const Case& c, std::ostream& out) {
   const double dx = c.domain_width / c.grid_nx, dy = c.domain_height / c.grid_ny;
-  char line[256];
+  const bool spheres = c.particles == "spheres";
+  const double depth = c.domain_depth * c.particle_diameter;
+  char line[300];
   std::snprintf(line, sizeof line,
-                "gas grid %d x %d, cells %.3g x %.3g mm = %.2f x %.2f d_p; depth %.3g mm; "
+                "gas grid %d x %d, cells %.3g x %.3g mm = %.2f x %.2f d_p; depth %.3g mm%s; "
                 "coupling %s; kernel l = %.3g mm, lambda %.3g\n",
                 c.grid_nx, c.grid_ny, 1e3 * dx, 1e3 * dy, dx / c.particle_diameter,
-                dy / c.particle_diameter, 1e3 * c.domain_depth * c.particle_diameter,
+                dy / c.particle_diameter, 1e3 * (spheres ? c.plate_gap : depth),
+                spheres ? ", the plates' gap" : "",
                 c.coupling.c_str(), 1e3 * c.kernel_length * c.particle_diameter, c.kernel_lambda);
   out << line;
   // cells of about 3 d_p or larger (docs/model.md#pitfalls)

@@ -10,6 +10,7 @@
 #include "solver/config/case_keys.hpp"
 #include "solver/config/derived.hpp"
 #include "solver/laws/plenum.hpp"
+#include "solver/util/number_text.hpp"
 
 namespace bubblebed {
 namespace {
@@ -53,20 +54,52 @@ constexpr double kMaxRunSteps = 1e10;
 // the whole bed.
 constexpr double kMaxInsertionAreaFraction = 0.5;
 
+// Random insertion of spheres jams near a volume fraction of 0.38; the
+// slab may be filled to this fraction.
+constexpr double kMaxInsertionVolumeFraction = 0.3;
+
+// The discs' capacity at kMaxInsertionAreaFraction of the bed's area, the
+// spheres' at kMaxInsertionVolumeFraction of the slab's volume.
 void check_particles_fit(const Case& c) {
   if (c.particle_count < 1) out_of_range("particle_count", c.particle_count, ">= 1");
   const double r = 0.5 * c.particle_diameter;
-  const double usable = (c.domain_width - 2 * r) * (c.domain_height - 2 * r);
-  const double capacity = kMaxInsertionAreaFraction * usable / (M_PI * r * r);
+  const bool spheres = c.particles == "spheres";
+  const double usable = (c.domain_width - 2 * r) * (c.domain_height - 2 * r) *
+                        (spheres ? c.plate_gap - 2 * r : 1.0);
+  const double capacity = spheres
+                              ? kMaxInsertionVolumeFraction * usable / (4.0 / 3.0 * M_PI * r * r * r)
+                              : kMaxInsertionAreaFraction * usable / (M_PI * r * r);
   if (c.particle_count > capacity || usable <= 0.0) {
     std::ostringstream msg;
     msg << "particle_count = " << c.particle_count << " is out of range: at most "
         << static_cast<long>(std::max(0.0, capacity)) << " particles of diameter "
         << c.particle_diameter << " m fit in the " << c.domain_width << " m x "
-        << c.domain_height << " m bed (area fraction " << kMaxInsertionAreaFraction
-        << " for random insertion)";
+        << c.domain_height << " m bed";
+    if (spheres)
+      msg << " between plates " << c.plate_gap << " m apart (volume fraction "
+          << kMaxInsertionVolumeFraction << " for random insertion)";
+    else
+      msg << " (area fraction " << kMaxInsertionAreaFraction << " for random insertion)";
     throw CaseError(msg.str(), "particle_count");
   }
+}
+
+// What the discs' model has and the spheres do not need: the plates'
+// friction as a force (the spheres touch the plates themselves) and the
+// overlapped step.
+void check_sphere_mode(const Case& c) {
+  if (c.particles != "spheres") return;
+  if (c.plate_friction != 0.0)
+    throw CaseError("plate_friction = " + shortest_text(c.plate_friction) +
+                        " is the discs' model of the plates; the spheres touch the plates, with "
+                        "the contact law's friction: leave plate_friction = 0 with particles = "
+                        "\"spheres\"",
+                    "plate_friction");
+  if (c.step_order != "sequential")
+    throw CaseError("step_order = \"" + c.step_order +
+                        "\": the sphere mode steps sequentially; leave step_order = "
+                        "\"sequential\" with particles = \"spheres\"",
+                    "step_order");
 }
 
 void check_dem_step(const Case& c) {
@@ -249,6 +282,7 @@ void Case::validate() const {
   check_measures(*this);
   check_output(*this);
   check_particles_fit(*this);
+  check_sphere_mode(*this);
   check_dem_step(*this);
 }
 

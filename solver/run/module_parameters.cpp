@@ -121,6 +121,7 @@ ModuleParameters module_parameters(const Case& c) {
           {c.probe_height, c.bubble_porosity, c.emulsion_porosity},
           guard_limits(c, d),
           checkpoint_case(c),
+          from_name(kParticleKinds, "particles", c.particles),
           sphere_dem_parameters(c)};
 }
 

@@ -7,6 +7,7 @@
 
 #include "solver/config/case.hpp"
 #include "solver/config/derived.hpp"
+#include "solver/config/particle_kind.hpp"
 #include "solver/config/step_order.hpp"
 #include "solver/coupling/interaction_scheme.hpp"
 #include "solver/dem/dem.hpp"
@@ -43,6 +44,7 @@ struct ModuleParameters {
   MeasureParameters measures;
   GuardLimits guards;
   CheckpointCase checkpoint;     // the case's text and fingerprint
+  ParticleKind particles;        // discs or spheres
   SphereDemParameters spheres;   // the sphere mode's DEM (docs/model.md#the-sphere-mode)
   Grid grid() const { return Grid(bed.grid_nx, bed.grid_ny, bed.width, bed.height); }
 };

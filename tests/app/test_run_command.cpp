@@ -417,3 +417,42 @@ TEST(RunCommand, LiveWritesThePageAndItsStateARestartWithoutItRemovesThem) {
   EXPECT_FALSE(fs::exists("small_run/run/live.html"));
   EXPECT_FALSE(fs::exists("small_run/run/live_state.js"));
 }
+
+// The sphere mode end to end: 150 spheres between the plates pack, run and
+// restart; their series keeps them between the plates; the commands that
+// take discs only refuse the case, naming the key.
+TEST(RunCommand, SpheresBetweenThePlatesPackRunAndRestart) {
+  fs::remove_all("sphere_run");
+  const std::vector<std::string> spheres = {
+      "--particles", "spheres", "--particle_count", "150", "--domain_width", "0.02",
+      "--grid_nx", "4", "--pack_fill_fraction", "0.3", "--pack_file", "sphere_run/packed.bbck",
+      "--run_dir", "sphere_run/run", "--threads", "1", "--output_interval", "0.002"};
+  const auto with = [&](std::vector<std::string> args) {
+    args.insert(args.end(), spheres.begin(), spheres.end());
+    return cli(args);
+  };
+  const Outcome first = with({"run", "--end_time", "0.004"});
+  ASSERT_EQ(first.code, 0) << first.err;
+  EXPECT_NE(first.out.find("inserted 150 spheres between the plates"), std::string::npos)
+      << first.out;
+  EXPECT_NE(first.out.find("depth 8 mm, the plates' gap"), std::string::npos) << first.out;
+  const Outcome more = with({"run", "--restart", "--end_time", "0.006"});
+  ASSERT_EQ(more.code, 0) << more.err;
+  std::ifstream diag("sphere_run/run/diagnostics.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(diag, line)) ++rows;
+  EXPECT_EQ(rows, 7);
+  const render::ParticleData p = render::load_particles("sphere_run/run/particles/particles_000003.vtu");
+  ASSERT_EQ(p.x.size(), 150u);
+  ASSERT_EQ(p.z.size(), 150u);
+  for (double z : p.z) {
+    EXPECT_GT(z, 0.0);
+    EXPECT_LT(z, 0.008);
+  }
+  const Outcome study = with({"study", "fluidization"});
+  EXPECT_EQ(study.code, 2);
+  EXPECT_NE(study.err.find("particles = \"spheres\": this command takes the discs"),
+            std::string::npos)
+      << study.err;
+}

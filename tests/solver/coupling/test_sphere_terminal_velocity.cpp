@@ -36,10 +36,13 @@ TEST(SphereTerminalVelocity, ALoneSphereBetweenThePlatesFallsAtTheRootOfTheForce
   // 3 cm wide: farther from both side walls than the kernel's support,
   // 3 l = 11.6 mm; in the middle of the gap, clear of both plates
   c.domain_width = 0.03;
-  c.domain_height = 16.0;  // it falls 15.2 m
+  c.domain_height = 20.0;  // it falls 17 m in 3.3 s
   c.particle_count = 1;
   c.grid_nx = 2;
-  c.grid_ny = 80;
+  c.grid_ny = 100;
+  // a lone sphere has no partners: a wide skin only spares the tall
+  // column's cell grid most rebuilds (its cells d + skin on a side)
+  c.neighbour_skin = 2.0;
   const Derived dv = derive(c);
   const double d = c.particle_diameter, V = M_PI / 6.0 * d * d * d, D = c.plate_gap;
   const double l = c.kernel_length * d;
