@@ -2,7 +2,7 @@
 
 namespace bubblebed {
 
-const Named<ValidationRow> kValidationRows[9] = {
+const Named<ValidationRow> kValidationRows[11] = {
     {"default", {"the paper's model", "", "the paper's parameters (docs/model.md)"}},
     {"porosity_min_0.40",
      {"the emulsion's permeability", "--porosity_min 0.40",
@@ -27,6 +27,13 @@ const Named<ValidationRow> kValidationRows[9] = {
     {"plenum_5l",
      {"the air supply", "--plenum_volume 5e-3 --distributor_resistance 210",
       "a 5 L plenum, the plate as above; the bed on the plenum's gas resonates near 2.8 Hz"}},
+    {"plenum_1l_r70",
+     {"the air supply", "--plenum_volume 1e-3 --distributor_resistance 70",
+      "the 1 L plenum on a plate dropping 0.1 of the bed's weight at 0.9 m/s, a porous plate of "
+      "low resistance: the map's other corner"}},
+    {"plenum_5l_r70",
+     {"the air supply", "--plenum_volume 5e-3 --distributor_resistance 70",
+      "the 5 L plenum on that plate"}},
     {"packed_height",
      {"the inventory", "--particle_count 3090",
       "the discs whose monolayer packs to the experiment's packed height, 39 g at a random loose "

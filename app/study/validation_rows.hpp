@@ -16,7 +16,7 @@ struct ValidationRow {
   const char* argument;    // where its value comes from
 };
 
-extern const Named<ValidationRow> kValidationRows[9];
+extern const Named<ValidationRow> kValidationRows[11];
 
 // The rows called in a comma-separated list ("all": every row); throws
 // UnknownNameError naming `option` and listing the rows.
