@@ -12,6 +12,7 @@ add_library(bubblebed_cli STATIC
   analyze/run_series_file.cpp
   analyze/run_statistics_files.cpp
   bench/bench_command.cpp
+  bench/lammps_inputs.cpp
   bench/bench_pair.cpp
   case/case_command.cpp
   case/case_file.cpp

@@ -5,7 +5,7 @@
 # is not among them.
 set -euo pipefail
 packages=(cmake g++ make libvtk9-dev libeigen3-dev libosmesa6-dev fonts-dejavu-core
-          libcli11-dev libtomlplusplus-dev libgtest-dev libpng-dev zlib1g-dev parallel ffmpeg chromium
+          libcli11-dev libtomlplusplus-dev libgtest-dev libpng-dev zlib1g-dev parallel ffmpeg chromium lammps
           python3-sphinx python3-myst-parser furo graphviz
           jupyter-notebook jupyter-nbconvert python3-nbconvert python3-pandas python3-matplotlib python3-ipykernel)
 missing=()

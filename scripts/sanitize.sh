@@ -7,7 +7,8 @@
 #   1. the test suite (about 8 min) but for its two long physics tests,
 #      the fluidization plateau (1.3 s of the paper's bed with the coupled
 #      scheme, 236 s sanitized) and a lone particle's terminal velocity
-#      (73 s): their code is run sanitized by the coupling tests and the
+#      (73 s; a lone sphere's likewise): their code is run sanitized by the
+#      coupling and sphere tests and the
 #      0.3 s run below, and the Release suite checks their physics; with
 #      them the CI would pass 30 min;
 #   2. the default bed packed and fluidized for 0.3 s at U = 2 m/s (particles
@@ -27,7 +28,7 @@ cmake --build "$build" -j "$(nproc)"
 # in the release build (test.sh); under the sanitizers they would take much
 # of CI's time and test no code the suite does not (the spout's jet inlet
 # and the live page run here too)
-long_physics='^(FluidizationCurve\.CoupledSchemePlateauIsTheBuoyantWeight|FluidizationCurve\.OverlappedStepsKeepThePlateauAtTheBuoyantWeight|TerminalVelocity\.LoneParticleInStillGasReachesTheRootOfTheForceBalance|Docs\.RunnableCommandBlocksRun|Notebooks\.RunOnSmallSweeps|CaseLibrary\.TheBubblingAndSluggingBedsFluidize|CaseLibrary\.TheFixedBedRestsAndCarriesPartOfItsWeight)$'
+long_physics='^(FluidizationCurve\.CoupledSchemePlateauIsTheBuoyantWeight|FluidizationCurve\.OverlappedStepsKeepThePlateauAtTheBuoyantWeight|TerminalVelocity\.LoneParticleInStillGasReachesTheRootOfTheForceBalance|SphereTerminalVelocity\.ALoneSphereBetweenThePlatesFallsAtTheRootOfTheForceBalance|Docs\.RunnableCommandBlocksRun|Notebooks\.RunOnSmallSweeps|CaseLibrary\.TheBubblingAndSluggingBedsFluidize|CaseLibrary\.TheFixedBedRestsAndCarriesPartOfItsWeight)$'
 # two test binaries side by side (the tests of one binary take turns:
 # tests/CMakeLists.txt), their threads waiting passively so that neither
 # spins on the core the other needs

@@ -4,14 +4,18 @@
 #pragma once
 
 #include <ostream>
+#include <string>
 
 #include "app/command/command.hpp"
 
 namespace bubblebed {
 
 // Times `repeats` runs of `steps` DEM steps for 1 and 2 threads; prints the
-// median, min and max ns per particle-step.
-ExitCode bench_dem(const Case& c, long steps, int repeats, std::ostream& out, std::ostream& err);
+// median, min and max ns per particle-step. The sphere mode's with
+// lammps_dir: the settled spheres as LAMMPS input there too
+// (lammps_inputs.hpp).
+ExitCode bench_dem(const Case& c, long steps, int repeats, std::ostream& out, std::ostream& err,
+                   const std::string& lammps_dir = "");
 
 class BenchCommand : public Command {
  public:
@@ -23,6 +27,7 @@ class BenchCommand : public Command {
   int repeats_ = 5;
   CLI::App* pair_ = nullptr;
   double seconds_ = 0.3;
+  std::string lammps_dir_;
 };
 
 }  // namespace bubblebed
