@@ -2,7 +2,7 @@
 # Regenerates the pictures in media/ (those the README and docs/ show) from
 # the current build, each from the command named beside it in media/README.md.
 #
-#   scripts/media.sh [--run RUN_DIR] [--study DIR] [--stress DIR] [--sweep DIR]
+#   scripts/media.sh [--run RUN_DIR] [--run_3d RUN_DIR] [--study DIR] [--stress DIR] [--sweep DIR]
 #
 #   --run RUN_DIR  a run of the default case, 6 s, with its series and frames:
 #                  scripts/main.sh makes it in out/run (the default). From it:
@@ -10,6 +10,9 @@
 #                  the analysis plots, the report screenshot (chromium) and,
 #                  when ParaView with its Python and Xvfb are at hand (see
 #                  docs/paraview.md#which-paraview), the ParaView screenshot.
+#   --run_3d DIR   a 12 s run of cases/vanwachem2001_3d.toml with its series
+#                  (an hour on 2 cores): its frame at 8.7 s, its bed height and
+#                  its pressure spectrum against the experiment's.
 #   --study DIR    a `bubblebed study accuracy` directory: its two Pareto plots.
 #   --stress DIR   a `bubblebed stress` directory of both schemes: its maps.
 #   --sweep DIR    the sweep of cases/exercises/fluidization.toml: its curve.
@@ -19,11 +22,12 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 app="${BUILD_DIR:-$root/build}/app/bubblebed"
 media="$root/media"
-run="$root/out/run" study="" stress="" sweep=""
-usage() { sed -n '4,16p' "$0" | sed 's/^# \{0,1\}//'; }
+run="$root/out/run" run_3d="" study="" stress="" sweep=""
+usage() { sed -n '4,19p' "$0" | sed 's/^# \{0,1\}//'; }
 while [ $# -gt 0 ]; do
   case "$1" in
     --run) run="$2"; shift 2 ;;
+    --run_3d) run_3d="$2"; shift 2 ;;
     --study) study="$2"; shift 2 ;;
     --stress) stress="$2"; shift 2 ;;
     --sweep) sweep="$2"; shift 2 ;;
@@ -100,7 +104,25 @@ paraview_screenshot() {
   put "$media/.paraview.png" paraview_gui.png && rm -f "$media/.paraview.png"
 }
 
+# The sphere mode's bed (docs/validation.md#the-experiments-bed-in-3d).
+from_run_3d() {
+  [ -e "$run_3d/particles.pvd" ] || { echo "media.sh: $run_3d/particles.pvd not found: a run of cases/vanwachem2001_3d.toml with its series" >&2; exit 2; }
+  "$app" analyze "$run_3d" > /dev/null
+  local interval index
+  interval="$(sed -n 's/^output_interval = \([0-9.e-]*\).*/\1/p' "$run_3d/case.toml")"
+  index="$(awk -v dt="$interval" 'BEGIN { printf "%06d", 8.7 / dt + 0.5 }')"
+  "$app" render "$run_3d" --frame_scenes combined --frame_start 8.7 --frame_end 8.701 --movie_fps 0 > /dev/null
+  put "$run_3d/frames/combined_$index.png" sphere_mode_frame.png
+  put "$run_3d/bed_height.png" sphere_mode_bed_height.png
+  put "$run_3d/pressure_psd.png" sphere_mode_pressure_psd.png
+}
+
 from_run
+if [ -n "$run_3d" ]; then
+  from_run_3d
+else
+  echo "media: sphere_mode_*.png kept (give --run_3d DIR of a 12 s run of cases/vanwachem2001_3d.toml)"
+fi
 if [ -n "$study" ]; then
   put "$study/short_horizon_pareto.png" accuracy_short_horizon.png
   put "$study/statistics_pareto.png" accuracy_statistics.png

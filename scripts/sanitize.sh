@@ -28,7 +28,7 @@ cmake --build "$build" -j "$(nproc)"
 # in the release build (test.sh); under the sanitizers they would take much
 # of CI's time and test no code the suite does not (the spout's jet inlet
 # and the live page run here too)
-long_physics='^(FluidizationCurve\.CoupledSchemePlateauIsTheBuoyantWeight|FluidizationCurve\.OverlappedStepsKeepThePlateauAtTheBuoyantWeight|TerminalVelocity\.LoneParticleInStillGasReachesTheRootOfTheForceBalance|SphereTerminalVelocity\.ALoneSphereBetweenThePlatesFallsAtTheRootOfTheForceBalance|Docs\.RunnableCommandBlocksRun|Notebooks\.RunOnSmallSweeps|CaseLibrary\.TheBubblingAndSluggingBedsFluidize|CaseLibrary\.TheFixedBedRestsAndCarriesPartOfItsWeight)$'
+long_physics='^(FluidizationCurve\.CoupledSchemePlateauIsTheBuoyantWeight|FluidizationCurve\.OverlappedStepsKeepThePlateauAtTheBuoyantWeight|TerminalVelocity\.LoneParticleInStillGasReachesTheRootOfTheForceBalance|SphereTerminalVelocity\.ALoneSphereBetweenThePlatesFallsAtTheRootOfTheForceBalance|SpherePacking\.TheExperimentsBedPacksBetweenLooseAndClosePacking|Docs\.RunnableCommandBlocksRun|Notebooks\.RunOnSmallSweeps|CaseLibrary\.TheBubblingAndSluggingBedsFluidize|CaseLibrary\.TheFixedBedRestsAndCarriesPartOfItsWeight)$'
 # two test binaries side by side (the tests of one binary take turns:
 # tests/CMakeLists.txt), their threads waiting passively so that neither
 # spins on the core the other needs

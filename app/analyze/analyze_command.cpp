@@ -108,13 +108,20 @@ void write_bubble_tables(const fs::path& dir, const BubbleStatistics& b) {
 }
 
 // The experiment's figures compare with the run only in the experiment's
-// bed: its width, its uniform inlet, and the paper's count and size of
-// particles (a smaller classroom bed, or another scene of cases/, has its
-// own figures alone).
+// bed: its width, its uniform inlet, the paper's size and density of
+// particles, and either the paper's 4080 discs or the experiment's 39 g as
+// 17,562 spheres between its plates 8 mm apart (cases/vanwachem2001_3d.toml).
+// A smaller classroom bed, or another scene of cases/, has its own figures
+// alone.
 bool in_the_experiments_bed(const Case& c) {
   const Case paper;
-  return c.domain_width == paper.domain_width && c.inlet_profile == paper.inlet_profile &&
-         c.particle_count == paper.particle_count &&
+  constexpr long kExperimentSpheres = 17562;  // 39 g / (1150 kg/m3 (pi/6) (1.545 mm)^3)
+  constexpr double kExperimentGap = 0.008;    // m
+  const bool count = c.particles == "spheres"
+                         ? c.particle_count == kExperimentSpheres && c.plate_gap == kExperimentGap
+                         : c.particle_count == paper.particle_count;
+  return count && c.domain_width == paper.domain_width &&
+         c.inlet_profile == paper.inlet_profile &&
          c.particle_diameter == paper.particle_diameter &&
          c.particle_density == paper.particle_density;
 }

@@ -10,7 +10,9 @@
 #include "app/analyze/run_statistics_files.hpp"
 #include "app/case/case_options.hpp"
 #include "app/command/number_list.hpp"
+#include "app/run/restart_case.hpp"
 #include "app/run/run_command.hpp"
+#include "solver/run/checkpoint.hpp"
 #include "solver/config/case_keys.hpp"
 
 namespace bubblebed {
@@ -26,6 +28,23 @@ bool packs_its_own(const Case& base, const Case& row) {
         key_value_text(k, base) != key_value_text(k, row))
       return true;
   return false;
+}
+
+// Whether the run in `run` is finished (its checkpoint at c's end_time) and
+// differs from c at most in what it wrote beside its results: its series and
+// frames (the output and frames sections observe the run and change none of
+// its diagnostics) and the keys a restart may change. Such a run is kept as
+// it is; any other difference goes to the restart, which names it.
+bool finished_alike(const fs::path& run, const Case& c) {
+  const fs::path checkpoint = run / "checkpoint.bbck";
+  if (!fs::exists(checkpoint) || !fs::exists(run / "diagnostics.csv")) return false;
+  const CheckpointInfo info = read_checkpoint_info(checkpoint.string());
+  if (info.header.time < c.end_time - 0.5 * c.cfd_dt) return false;
+  for (const RestartDifference& d : restart_differences(info.case_toml, c)) {
+    const Section s = case_key(d.key).section;
+    if (!d.takes_effect && s != Section::output && s != Section::frames) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -58,6 +77,10 @@ ExitCode ensure_long_run(const Case& base, const Case& row, const std::string& n
   c.output_fields = "solids_fraction";
   c.frame_interval = 0.0;
   c.validate();
+  if (finished_alike(run, c)) {
+    out << "study: " << run.string() << " (finished)" << std::endl;
+    return ExitCode::ok;
+  }
   const bool resume = fs::exists(run / "checkpoint.bbck");
   out << "study: " << run.string() << (resume ? " (resumed or finished)" : "") << std::endl;
   return run_command(c,

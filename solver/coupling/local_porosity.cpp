@@ -52,7 +52,9 @@ BUBBLEBED_CLONES float pair_row(float xi, float yi, const float* xs, const float
 }  // namespace
 
 LocalPorosity::LocalPorosity(const LocalPorosityParameters& p, std::size_t n_reserve)
-    : params_(p), cells_(p.width, p.height, kCellSize * p.smoothing_length) {
+    : params_(p),
+      cells_(p.width, p.height,
+             (p.layer_depth > 0.0 ? kSphereCellSize : kDiscCellSize) * p.smoothing_length) {
   const double l = p.smoothing_length, support = kQuinticSupport * l;
   ncx_ = cells_.nx();
   ncy_ = cells_.ny();

@@ -10,13 +10,17 @@
 // mirror_walls = false) a kernel cut by a wall sees fewer neighbours; the
 // coupling's default is mirror images (kernel_wall_correction = mirror).
 //
-// Method: the particles are binned by a counting sort into cells of at
-// least 1.5 l x 1.5 l, so that the cells of one row are contiguous in
-// memory and the support 3 l lies within +-2 cells; a particle meets its
-// neighbours in one contiguous index range per row: its own row to the
-// right and each of the two rows above over the columns the support can
-// reach. (Finer cells, l/4 x l/2, cut the candidate pairs by 36% but made
-// the sum slower: the loops over shorter ranges cost more per pair.)
+// Method: the particles are binned by a counting sort into square cells,
+// so that the cells of one row are contiguous in memory; a particle meets
+// its neighbours in one contiguous index range per row: its own row to the
+// right and each of the rows above over the columns the support 3 l can
+// reach. The cells' side trades candidate pairs against the length of the
+// ranges: the discs' cells of at least 1.5 l hold about 15 particles of the
+// packed bed (finer cells, l/4 x l/2, cut the candidate pairs by 36% but
+// made the sum slower: the loops over shorter ranges cost more per pair);
+// the spheres' projected density is about 5x the discs', and cells of
+// 0.6 l, holding about 13, sum the 3D bed in 17-19% less time than 1.5 l
+// (26-27% fewer candidates; docs/performance.md#the-sphere-mode).
 // Every pair is evaluated once (symmetric: W_ij adds to both sums). The
 // pair loop has no branch (the kernel is zero beyond 3 l) and vectorises.
 //
@@ -119,7 +123,8 @@ class LocalPorosity {
   }
 
   LocalPorosityParameters params_;
-  static constexpr double kCellSize = 1.5;  // l, the cells at least 1.5 l x 1.5 l
+  // The cells' side over l: discs (layer_depth 0), spheres (layer_depth > 0).
+  static constexpr double kDiscCellSize = 1.5, kSphereCellSize = 0.6;
   int ncx_, ncy_;
   std::vector<int> reach_;     // columns to either side, per row offset 0, 1, ...
   double cell_x_, cell_y_;     // m

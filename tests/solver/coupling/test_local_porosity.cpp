@@ -99,6 +99,29 @@ TEST(LocalPorosity, EqualsBruteForcePairSumAndIsThreadCountIndependent) {
   EXPECT_LT(worst, 1e-12);
 }
 
+// The sphere mode's sum (layer_depth = D) bins in its own, finer cells; as
+// dense in the plane as the 3D bed's spheres, it is the same pair sum.
+TEST(LocalPorosity, SpheresOnTheirFinerCellsEqualTheBruteForcePairSum) {
+  const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5, D = 0.008;
+  std::vector<double> x, y;
+  random_bed(3000, 9, W, 0.03, x, y);
+  LocalPorosity lp({W, H, d, l, 1.12, 1e-9, false, false, D});
+  std::vector<double> eps1(x.size()), eps2(x.size());
+  omp_set_num_threads(1);
+  lp.compute(x.data(), y.data(), x.size(), eps1.data());
+  omp_set_num_threads(2);
+  lp.compute(x.data(), y.data(), x.size(), eps2.data());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double s = 0.0;
+    for (std::size_t j = 0; j < x.size(); ++j)
+      s += kernel_by_pieces(std::hypot(x[i] - x[j], y[i] - y[j]), l) * M_PI / 6.0 * d * d * d / D;
+    worst = std::max(worst, std::abs(lp.solids_sum()[i] - s));
+    ASSERT_EQ(eps1[i], eps2[i]) << "particle " << i;
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
 // Mirror images (kernel_wall_correction = mirror): a square lattice whose
 // walls lie half a spacing beyond its outer columns and below its first
 // row is its own mirror image across each, so with the images every

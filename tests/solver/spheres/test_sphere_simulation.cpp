@@ -1,9 +1,11 @@
 // The sphere mode's CFD-DEM loop: a restart from a checkpoint continues the
-// run bit for bit, one thread and two give the same bits, and a checkpoint
-// of spheres is refused where discs are expected.
+// run bit for bit, one thread and two give the same bits, a checkpoint of
+// spheres is refused where discs are expected, and the coupled scheme's
+// exchange with the spheres obeys Newton's third law.
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,23 @@ TEST(SphereSimulation, OneAndTwoThreadsGiveTheSameBits) {
   }
   omp_set_num_threads(omp_get_num_procs());
   expect_same_spheres(after[0], after[1]);
+}
+
+// The coupled scheme: the gas takes from each cell what the spheres in it
+// take from the gas (the drag of eqs 7-8 and -V grad p), so the exchange
+// sums to zero to round-off, step by step.
+TEST(SphereSimulation, TheCoupledSchemesExchangeBalancesToRoundOff) {
+  Case c = small_slab();
+  c.coupling = "coupled";
+  Simulation sim(module_parameters(c), start_of(c));
+  for (int k = 0; k < 40; ++k) {
+    sim.step();
+    const MomentumExchange& e = sim.coupling().exchange();
+    const double scale = std::hypot(e.particle_drag_x, e.particle_drag_y);
+    ASSERT_GT(scale, 0.0);
+    EXPECT_LT(std::abs(e.imbalance_x()), 1e-12 * scale) << "step " << k;
+    EXPECT_LT(std::abs(e.imbalance_y()), 1e-12 * scale) << "step " << k;
+  }
 }
 
 TEST(SphereSimulation, ACheckpointOfSpheresIsNotReadAsDiscs) {
