@@ -78,11 +78,12 @@ TEST(LocalPorosity, HexagonalLatticeEqualsTheLatticeSum) {
               "deviation %.1e\n", expected, worst);
 }
 
-TEST(LocalPorosity, EqualsBruteForcePairSumAndIsThreadCountIndependent) {
-  const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5;
-  std::vector<double> x, y;
-  random_bed(3000, 7, W, 0.15, x, y);
-  LocalPorosity lp({W, H, d, l, 1.12, 0.0 + 1e-9});
+namespace {
+// lp's sums of (x, y) against the O(N^2) pair sum of W(r, l) * volume (m3 of
+// a particle over its layer's depth, m): the worst difference; the 1- and
+// 2-thread porosities must be the same bits.
+double worst_against_brute_force(LocalPorosity& lp, const std::vector<double>& x,
+                                 const std::vector<double>& y, double l, double volume) {
   std::vector<double> eps1(x.size()), eps2(x.size());
   omp_set_num_threads(1);
   lp.compute(x.data(), y.data(), x.size(), eps1.data());
@@ -92,11 +93,20 @@ TEST(LocalPorosity, EqualsBruteForcePairSumAndIsThreadCountIndependent) {
   for (std::size_t i = 0; i < x.size(); ++i) {
     double s = 0.0;
     for (std::size_t j = 0; j < x.size(); ++j)
-      s += kernel_by_pieces(std::hypot(x[i] - x[j], y[i] - y[j]), l) * M_PI / 6.0 * d * d;
+      s += kernel_by_pieces(std::hypot(x[i] - x[j], y[i] - y[j]), l) * volume;
     worst = std::max(worst, std::abs(lp.solids_sum()[i] - s));
-    ASSERT_EQ(eps1[i], eps2[i]) << "particle " << i;
+    EXPECT_EQ(eps1[i], eps2[i]) << "particle " << i;
   }
-  EXPECT_LT(worst, 1e-12);
+  return worst;
+}
+}  // namespace
+
+TEST(LocalPorosity, EqualsBruteForcePairSumAndIsThreadCountIndependent) {
+  const double d = 1.545e-3, l = 2.5 * d, W = 0.09, H = 0.5;
+  std::vector<double> x, y;
+  random_bed(3000, 7, W, 0.15, x, y);
+  LocalPorosity lp({W, H, d, l, 1.12, 0.0 + 1e-9});
+  EXPECT_LT(worst_against_brute_force(lp, x, y, l, M_PI / 6.0 * d * d), 1e-12);
 }
 
 // The sphere mode's sum (layer_depth = D) bins in its own, finer cells; as
@@ -106,20 +116,7 @@ TEST(LocalPorosity, SpheresOnTheirFinerCellsEqualTheBruteForcePairSum) {
   std::vector<double> x, y;
   random_bed(3000, 9, W, 0.03, x, y);
   LocalPorosity lp({W, H, d, l, 1.12, 1e-9, false, false, D});
-  std::vector<double> eps1(x.size()), eps2(x.size());
-  omp_set_num_threads(1);
-  lp.compute(x.data(), y.data(), x.size(), eps1.data());
-  omp_set_num_threads(2);
-  lp.compute(x.data(), y.data(), x.size(), eps2.data());
-  double worst = 0.0;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    double s = 0.0;
-    for (std::size_t j = 0; j < x.size(); ++j)
-      s += kernel_by_pieces(std::hypot(x[i] - x[j], y[i] - y[j]), l) * M_PI / 6.0 * d * d * d / D;
-    worst = std::max(worst, std::abs(lp.solids_sum()[i] - s));
-    ASSERT_EQ(eps1[i], eps2[i]) << "particle " << i;
-  }
-  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst_against_brute_force(lp, x, y, l, M_PI / 6.0 * d * d * d / D), 1e-12);
 }
 
 // Mirror images (kernel_wall_correction = mirror): a square lattice whose
