@@ -16,6 +16,7 @@
 #include "solver/measures/probes.hpp"
 #include "solver/run/module_parameters.hpp"
 #include "solver/run/simulation.hpp"
+#include "tests/solver/coupling/exchange_balance.hpp"
 #include "tests/solver/run/test_bed_support.hpp"
 
 using namespace bubblebed;
@@ -24,14 +25,7 @@ TEST(Coupling, CoupledSchemeBalancesMomentumExchangeToRoundOff) {
   Case c = bed_test::half_bed_case();
   c.coupling = "coupled";
   Simulation sim(module_parameters(c), bed_test::packed(c));
-  for (int k = 0; k < 40; ++k) {
-    sim.step();
-    const MomentumExchange& e = sim.coupling().exchange();
-    const double scale = std::hypot(e.particle_drag_x, e.particle_drag_y);
-    ASSERT_GT(scale, 0.0);
-    EXPECT_LT(std::abs(e.imbalance_x()), 1e-12 * scale) << "step " << k;
-    EXPECT_LT(std::abs(e.imbalance_y()), 1e-12 * scale) << "step " << k;
-  }
+  test::expect_exchange_balanced(sim, 40);
   const MomentumExchange& e = sim.coupling().exchange();
   std::printf("  coupled, step 40: sum of drags %.6e N, gas source %.6e N, imbalance %.1e N\n",
               e.particle_drag_y, e.gas_source_y, e.imbalance_y());

@@ -12,6 +12,7 @@
 #include "solver/run/checkpoint.hpp"
 #include "solver/run/module_parameters.hpp"
 #include "solver/run/simulation.hpp"
+#include "tests/solver/coupling/exchange_balance.hpp"
 #include "tests/solver/spheres/sphere_beds.hpp"
 
 using namespace bubblebed;
@@ -85,14 +86,7 @@ TEST(SphereSimulation, TheCoupledSchemesExchangeBalancesToRoundOff) {
   Case c = small_slab();
   c.coupling = "coupled";
   Simulation sim(module_parameters(c), start_of(c));
-  for (int k = 0; k < 40; ++k) {
-    sim.step();
-    const MomentumExchange& e = sim.coupling().exchange();
-    const double scale = std::hypot(e.particle_drag_x, e.particle_drag_y);
-    ASSERT_GT(scale, 0.0);
-    EXPECT_LT(std::abs(e.imbalance_x()), 1e-12 * scale) << "step " << k;
-    EXPECT_LT(std::abs(e.imbalance_y()), 1e-12 * scale) << "step " << k;
-  }
+  test::expect_exchange_balanced(sim, 40);
 }
 
 TEST(SphereSimulation, ACheckpointOfSpheresIsNotReadAsDiscs) {
